@@ -1,0 +1,9 @@
+# Thin VTK layer: the mapper catalogue and the side-by-side comparison scene. No Qt.
+add_library(voxlab_vtk STATIC
+  MapperCatalog.cpp
+  ComparisonScene.cpp
+  ImageCapture.cpp)
+target_include_directories(voxlab_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(voxlab_vtk PUBLIC voxlab_core ${VTK_LIBRARIES} PRIVATE voxlab_warnings)
+set_target_properties(voxlab_vtk PROPERTIES POSITION_INDEPENDENT_CODE ON)
+vtk_module_autoinit(TARGETS voxlab_vtk MODULES ${VTK_LIBRARIES})

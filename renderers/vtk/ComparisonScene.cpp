@@ -1,0 +1,168 @@
+#include "vtk/ComparisonScene.h"
+
+#include "vtk/MapperCatalog.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkImageData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTimerLog.h>
+#include <vtkVolume.h>
+#include <vtkVolumeMapper.h>
+#include <vtkVolumeProperty.h>
+
+namespace voxlab {
+
+ComparisonScene::ComparisonScene(vtkRenderWindow* window) : window_(window) {
+  property_ = vtkSmartPointer<vtkVolumeProperty>::New();
+  for (auto& side : sides_) {
+    side.renderer = vtkSmartPointer<vtkRenderer>::New();
+    side.renderer->SetBackground(0.08, 0.09, 0.11);
+    side.volume = vtkSmartPointer<vtkVolume>::New();
+    side.volume->SetProperty(property_);
+    side.volume->SetVisibility(0); // a mapper without input would only log errors
+    side.renderer->AddVolume(side.volume);
+    side.label = vtkSmartPointer<vtkTextActor>::New();
+    side.label->GetTextProperty()->SetFontSize(14);
+    side.label->GetTextProperty()->SetColor(0.85, 0.85, 0.85);
+    side.label->SetPosition(8, 8);
+    side.renderer->AddActor2D(side.label);
+    attachTimer(side);
+  }
+  sides_[1].renderer->SetActiveCamera(sides_[0].renderer->GetActiveCamera());
+  setMapper(Side::Left, "gpu");
+  setMapper(Side::Right, "fixedpoint");
+  updateViewports();
+}
+
+ComparisonScene::~ComparisonScene() {
+  for (auto& side : sides_) {
+    side.renderer->RemoveAllObservers();
+    if (window_->HasRenderer(side.renderer)) {
+      window_->RemoveRenderer(side.renderer);
+    }
+  }
+}
+
+void ComparisonScene::attachTimer(SideState& side) {
+  // A GL mapper only queues work; waiting for completion in EndEvent makes the time per side
+  // honest (otherwise the GPU side's cost would be charged to whatever renders next).
+  auto start = vtkSmartPointer<vtkCallbackCommand>::New();
+  start->SetClientData(&side);
+  start->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<SideState*>(client)->startSeconds = vtkTimerLog::GetUniversalTime();
+  });
+  auto end = vtkSmartPointer<vtkCallbackCommand>::New();
+  end->SetClientData(&side);
+  end->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+    auto* s = static_cast<SideState*>(client);
+    if (auto* win = static_cast<vtkRenderer*>(caller)->GetRenderWindow()) {
+      win->WaitForCompletion();
+    }
+    s->lastFrameMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - s->startSeconds);
+  });
+  side.renderer->AddObserver(vtkCommand::StartEvent, start);
+  side.renderer->AddObserver(vtkCommand::EndEvent, end);
+}
+
+void ComparisonScene::setInput(vtkImageData* image) {
+  input_ = image;
+  for (auto& side : sides_) {
+    side.volume->SetVisibility(image != nullptr);
+    if (auto* m = vtkVolumeMapper::SafeDownCast(side.volume->GetMapper())) {
+      m->SetInputData(image);
+    }
+  }
+}
+
+vtkImageData* ComparisonScene::input() const { return input_; }
+
+void ComparisonScene::setProperty(vtkVolumeProperty* property) {
+  property_ = property;
+  for (auto& side : sides_) {
+    side.volume->SetProperty(property);
+  }
+}
+
+vtkVolumeProperty* ComparisonScene::property() const { return property_; }
+
+bool ComparisonScene::setMapper(Side which, const std::string& mapperId) {
+  const MapperEntry* entry = findMapper(mapperId);
+  if (!entry) {
+    return false;
+  }
+  SideState& side = sides_[index(which)];
+  if (side.mapperId == mapperId) {
+    return true;
+  }
+  vtkSmartPointer<vtkVolumeMapper> mapper = entry->create();
+  if (input_) {
+    mapper->SetInputData(input_);
+  }
+  if (auto* old = side.volume->GetMapper()) {
+    old->ReleaseGraphicsResources(window_);
+  }
+  side.volume->SetMapper(mapper);
+  side.mapperId = mapperId;
+  side.label->SetInput(entry->label.c_str());
+  return true;
+}
+
+vtkVolumeMapper* ComparisonScene::mapper(Side side) const {
+  return vtkVolumeMapper::SafeDownCast(sides_[index(side)].volume->GetMapper());
+}
+
+void ComparisonScene::setLayout(ViewLayout layout) {
+  layout_ = layout;
+  updateViewports();
+}
+
+void ComparisonScene::updateViewports() {
+  vtkRenderer* left = sides_[0].renderer;
+  vtkRenderer* right = sides_[1].renderer;
+  if (!window_->HasRenderer(left)) {
+    window_->AddRenderer(left);
+  }
+  if (layout_ == ViewLayout::Single) {
+    left->SetViewport(0.0, 0.0, 1.0, 1.0);
+    if (window_->HasRenderer(right)) {
+      window_->RemoveRenderer(right);
+    }
+  } else {
+    left->SetViewport(0.0, 0.0, 0.5, 1.0);
+    right->SetViewport(0.5, 0.0, 1.0, 1.0);
+    if (!window_->HasRenderer(right)) {
+      window_->AddRenderer(right);
+    }
+  }
+}
+
+vtkCamera* ComparisonScene::camera() const { return sides_[0].renderer->GetActiveCamera(); }
+
+vtkRenderer* ComparisonScene::renderer(Side side) const { return sides_[index(side)].renderer; }
+
+void ComparisonScene::resetCamera(ViewOrientation orientation) {
+  vtkCamera* cam = camera();
+  cam->SetFocalPoint(0, 0, 0);
+  if (orientation == ViewOrientation::Anterior) {
+    cam->SetPosition(0, 1, 0); // from the front (+y is anterior as VTK readers lay out CT/MR)
+    cam->SetViewUp(0, 0, 1);
+  } else {
+    cam->SetPosition(0, 0, 1);
+    cam->SetViewUp(0, 1, 0);
+  }
+  sides_[0].renderer->ResetCamera();
+  sides_[0].renderer->ResetCameraClippingRange();
+}
+
+void ComparisonScene::setShowLabels(bool show) {
+  for (auto& side : sides_) {
+    side.label->SetVisibility(show);
+  }
+}
+
+} // namespace voxlab

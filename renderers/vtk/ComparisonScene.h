@@ -1,0 +1,78 @@
+#pragma once
+// Two renderers side by side in one render window, sharing one camera, one input volume and one
+// vtkVolumeProperty; each side has its own mapper from the MapperCatalog. The same class drives
+// the Qt viewport and the headless renderer, so both show exactly the same scene.
+#include <array>
+#include <string>
+
+#include <vtkSmartPointer.h>
+
+class vtkCamera;
+class vtkImageData;
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkTextActor;
+class vtkVolume;
+class vtkVolumeMapper;
+class vtkVolumeProperty;
+
+namespace voxlab {
+
+enum class ViewLayout { Single, SideBySide };
+enum class Side { Left = 0, Right = 1 };
+
+// Which way the camera looks at the volume after a reset. Medical data is stored x = patient
+// left-right, y = posterior-to-anterior, z = inferior-superior, so Anterior puts the face forward.
+enum class ViewOrientation { Default, Anterior };
+
+class ComparisonScene {
+public:
+  explicit ComparisonScene(vtkRenderWindow* window);
+  ~ComparisonScene();
+  ComparisonScene(const ComparisonScene&) = delete;
+  ComparisonScene& operator=(const ComparisonScene&) = delete;
+
+  void setInput(vtkImageData* image);
+  vtkImageData* input() const;
+  void setProperty(vtkVolumeProperty* property);
+  vtkVolumeProperty* property() const;
+
+  // Returns false (and changes nothing) for an id the catalogue does not know.
+  bool setMapper(Side side, const std::string& mapperId);
+  const std::string& mapperId(Side side) const { return sides_[index(side)].mapperId; }
+  vtkVolumeMapper* mapper(Side side) const;
+
+  void setLayout(ViewLayout layout);
+  ViewLayout layout() const { return layout_; }
+
+  vtkCamera* camera() const;
+  vtkRenderer* renderer(Side side) const;
+  void resetCamera(ViewOrientation orientation);
+  void setShowLabels(bool show);
+
+  // Wall time of the side's last render, including waiting for the GL pipeline to finish, in ms.
+  double lastFrameMs(Side side) const { return sides_[index(side)].lastFrameMs; }
+
+private:
+  struct SideState;
+  static std::size_t index(Side s) { return static_cast<std::size_t>(s); }
+  void attachTimer(SideState& side);
+  void updateViewports();
+
+  struct SideState {
+    vtkSmartPointer<vtkRenderer> renderer;
+    vtkSmartPointer<vtkVolume> volume;
+    vtkSmartPointer<vtkTextActor> label;
+    std::string mapperId;
+    double startSeconds = 0.0;
+    double lastFrameMs = 0.0;
+  };
+
+  vtkRenderWindow* window_; // not owned
+  std::array<SideState, 2> sides_;
+  vtkSmartPointer<vtkImageData> input_;
+  vtkSmartPointer<vtkVolumeProperty> property_;
+  ViewLayout layout_ = ViewLayout::SideBySide;
+};
+
+} // namespace voxlab

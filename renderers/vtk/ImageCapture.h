@@ -1,0 +1,23 @@
+#pragma once
+// Reading rendered pixels back from a render window, and writing them as PNG.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkRenderWindow;
+
+namespace voxlab {
+
+struct RgbImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels; // RGB, rows bottom to top as OpenGL reads them
+};
+
+// The window's current front-buffer image (call after Render()).
+RgbImage captureWindow(vtkRenderWindow* window);
+
+// Writes an RGB image as PNG; returns false with a reason in `error`.
+bool writePng(const RgbImage& image, const std::string& path, std::string& error);
+
+} // namespace voxlab

@@ -1,0 +1,42 @@
+#include "vtk/MapperCatalog.h"
+
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkSmartVolumeMapper.h>
+
+namespace voxlab {
+
+const std::vector<MapperEntry>& mapperCatalog() {
+  static const std::vector<MapperEntry> catalog = {
+      {"gpu", "VTK GPU ray cast", "vtkGPUVolumeRayCastMapper (OpenGL; llvmpipe without a GPU)",
+       [] { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New()); }},
+      {"fixedpoint", "VTK fixed-point CPU",
+       "vtkFixedPointVolumeRayCastMapper (VTK's multi-threaded CPU reference)",
+       [] {
+         return vtkSmartPointer<vtkVolumeMapper>(
+             vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New());
+       }},
+      {"smart", "VTK smart", "vtkSmartVolumeMapper (picks GPU or CPU by itself)",
+       [] { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkSmartVolumeMapper>::New()); }},
+  };
+  return catalog;
+}
+
+const MapperEntry* findMapper(const std::string& id) {
+  for (const auto& e : mapperCatalog()) {
+    if (e.id == id) {
+      return &e;
+    }
+  }
+  return nullptr;
+}
+
+std::string mapperIdList() {
+  std::string s;
+  for (const auto& e : mapperCatalog()) {
+    s += (s.empty() ? "" : ", ") + e.id;
+  }
+  return s;
+}
+
+} // namespace voxlab
