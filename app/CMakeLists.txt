@@ -1,0 +1,22 @@
+add_subdirectory(io)
+
+# The document, loading, presets, offscreen rendering and the headless command line. Uses Qt
+# Core (signals, JSON, resources, a worker thread) but no widgets.
+add_library(voxlab_app STATIC
+  AsyncLoader.cpp
+  Cli.cpp
+  DicomSeries.cpp
+  Document.cpp
+  OffscreenRender.cpp
+  SampleVolumes.cpp
+  TransferPreset.cpp
+  VolumeFormat.cpp
+  VolumeInfo.cpp
+  VolumeLoader.cpp
+  ${PROJECT_SOURCE_DIR}/data/presets.qrc)
+set_target_properties(voxlab_app PROPERTIES AUTORCC ON POSITION_INDEPENDENT_CODE ON)
+target_include_directories(voxlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(voxlab_app
+  PUBLIC voxlab_io voxlab_vtk voxlab_core Qt6::Core Qt6::Concurrent VTK::DICOM
+  PRIVATE voxlab_warnings)
+vtk_module_autoinit(TARGETS voxlab_app MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,82 @@
+#include "OffscreenRender.h"
+
+#include <vtkCamera.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTimerLog.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace voxlab {
+
+void placeCamera(ComparisonScene& scene, const LoadedVolume& volume, const CameraMove& move) {
+  const bool medical = volume.info.modality == "CT" || volume.info.modality == "MR";
+  scene.resetCamera(medical ? ViewOrientation::Anterior : ViewOrientation::Default);
+  vtkCamera* cam = scene.camera();
+  cam->Azimuth(move.azimuth);
+  cam->Elevation(move.elevation);
+  cam->OrthogonalizeViewUp();
+  constexpr double kFitZoom = 1.3; // ResetCamera fits the bounding sphere, which leaves wide margins
+  cam->Zoom(kFitZoom * move.zoom);
+  scene.renderer(Side::Left)->ResetCameraClippingRange();
+}
+
+OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* property,
+                                const OffscreenRequest& request) {
+  OffscreenResult result;
+  if (request.width < 16 || request.height < 16 || request.width > 8192 || request.height > 8192) {
+    result.error = "image size must be between 16x16 and 8192x8192";
+    return result;
+  }
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(request.width, request.height);
+  ComparisonScene scene(window);
+  const bool twoSides = !request.rightMapper.empty();
+  if (!scene.setMapper(Side::Left, request.leftMapper) ||
+      (twoSides && !scene.setMapper(Side::Right, request.rightMapper))) {
+    result.error = "unknown mapper '" + (twoSides ? request.leftMapper + "' or '" + request.rightMapper
+                                                  : request.leftMapper) + "'";
+    return result;
+  }
+  scene.setLayout(twoSides ? ViewLayout::SideBySide : ViewLayout::Single);
+  scene.setShowLabels(request.labels && twoSides);
+  scene.setProperty(property);
+  scene.setInput(volume.image);
+  if (request.camera) {
+    scene.camera()->DeepCopy(request.camera);
+    scene.renderer(Side::Left)->ResetCameraClippingRange();
+  } else {
+    placeCamera(scene, volume, request.move);
+  }
+  const int sides = twoSides ? 2 : 1;
+  window->Render();
+  for (int s = 0; s < sides; ++s) {
+    result.firstFrameMs[s] = scene.lastFrameMs(static_cast<Side>(s));
+  }
+  std::vector<double> times[2];
+  for (int f = 0; f < request.timedFrames; ++f) {
+    window->Render();
+    for (int s = 0; s < sides; ++s) {
+      times[s].push_back(scene.lastFrameMs(static_cast<Side>(s)));
+    }
+  }
+  for (int s = 0; s < sides; ++s) {
+    auto& t = times[s];
+    if (t.empty()) {
+      result.medianFrameMs[s] = result.firstFrameMs[s];
+    } else {
+      std::sort(t.begin(), t.end());
+      result.medianFrameMs[s] = t[t.size() / 2];
+    }
+  }
+  result.image = captureWindow(window);
+  result.ok = true;
+  return result;
+}
+
+} // namespace voxlab
