@@ -1,0 +1,5 @@
+add_executable(voxlab main.cpp)
+target_link_libraries(voxlab PRIVATE voxlab_ui voxlab_app voxlab_warnings)
+vtk_module_autoinit(TARGETS voxlab MODULES ${VTK_LIBRARIES})
+set_target_properties(voxlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS voxlab RUNTIME DESTINATION bin)

@@ -1,0 +1,52 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(voxlab_catch_main OBJECT catch_main.cpp)
+target_link_libraries(voxlab_catch_main PUBLIC Catch2::Catch2)
+
+# Where the real data sets live when present (CI and developer machines); tests that use them
+# skip when the folder is absent, as in a user's fresh clone.
+get_filename_component(VOXLAB_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+function(voxlab_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE voxlab_catch_main ${T_LIBS} voxlab_warnings)
+  target_compile_definitions(${name} PRIVATE
+    VOXLAB_SHARED_DATA="${VOXLAB_SHARED_DATA}"
+    VOXLAB_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
+  vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+
+voxlab_test(voxlab_core_tests
+  SOURCES core/test_histogram.cpp core/test_analytic_field.cpp core/test_image_metrics.cpp
+  LIBS voxlab_core LABELS core)
+voxlab_test(voxlab_io_tests
+  SOURCES io/test_fld.cpp io/test_tar_inv3.cpp
+  LIBS voxlab_io VTK::IOImage ZLIB::ZLIB LABELS io)
+voxlab_test(voxlab_app_tests
+  SOURCES app/test_loader.cpp app/test_presets.cpp
+  LIBS voxlab_app LABELS app)
+voxlab_test(voxlab_render_tests
+  SOURCES render/test_vtk_mappers.cpp
+  LIBS voxlab_app LABELS "gl")
+voxlab_test(voxlab_ui_tests
+  SOURCES ui/test_main_window.cpp
+  LIBS voxlab_ui Qt6::Test LABELS "gl;ui")
+
+# The command line, end to end.
+add_test(NAME cli.info.generated COMMAND voxlab info generated:sphere:16)
+set_tests_properties(cli.info.generated PROPERTIES PASS_REGULAR_EXPRESSION "dimensions:  16 x 16 x 16")
+add_test(NAME cli.info.missing_file COMMAND voxlab info /nonexistent/volume.mhd)
+set_tests_properties(cli.info.missing_file PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.info.unsupported COMMAND voxlab info ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(cli.info.unsupported PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.render.fixedpoint
+  COMMAND voxlab render --input generated:marschner-lobb:48 --mapper fixedpoint --size 160x120
+          --frames 1 --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_render.png)
+set_tests_properties(cli.render.fixedpoint PROPERTIES
+  PASS_REGULAR_EXPRESSION "mapper fixedpoint: frame [0-9.]+ ms" LABELS gl)
+add_test(NAME cli.render.bad_mapper COMMAND voxlab render --input generated:ramp:8 --mapper nope --out x.png)
+set_tests_properties(cli.render.bad_mapper PROPERTIES WILL_FAIL TRUE)

@@ -1,0 +1,92 @@
+// Smoke test of the window under Xvfb: it opens, loads a file, renders both sides, shows the
+// info, and a bad file leaves the loaded volume in place.
+#include "ComparisonView.h"
+#include "Document.h"
+#include "MainWindow.h"
+#include "VtkViewport.h"
+
+#include <catch2/catch.hpp>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QStandardPaths>
+
+#include <vtkImageData.h>
+
+#include <cmath>
+
+using namespace voxlab;
+
+namespace {
+QApplication& app() {
+  static int argc = 1;
+  static char name[] = "voxlab_ui_tests";
+  static char* argv[] = {name, nullptr};
+  static QApplication* instance = [] {
+    QStandardPaths::setTestModeEnabled(true); // keep the user's settings out of it
+    VtkViewport::setDefaultSurfaceFormat();
+    auto* a = new QApplication(argc, argv);
+    QApplication::setOrganizationName("VoxLabTests");
+    return a;
+  }();
+  return *instance;
+}
+
+bool waitFor(QSignalSpy& spy, int ms) {
+  return spy.count() > 0 || spy.wait(ms);
+}
+
+double stddevOfLuma(const QImage& img) {
+  double sum = 0, sum2 = 0;
+  const int n = img.width() * img.height();
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const double v = qGray(img.pixel(x, y));
+      sum += v;
+      sum2 += v * v;
+    }
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+} // namespace
+
+TEST_CASE("the main window loads, renders both sides and keeps state on a bad file", "[ui][gl]") {
+  app();
+  WindowOptions options;
+  options.leftMapper = "gpu";
+  options.rightMapper = "fixedpoint";
+  MainWindow window(options);
+  window.resize(900, 600);
+  window.show();
+  QSignalSpy loaded(&window, &MainWindow::loadFinished);
+  window.openSource("generated:sphere:48");
+  REQUIRE(waitFor(loaded, 30000));
+  REQUIRE(loaded.takeFirst().at(0).toBool());
+  REQUIRE(window.document()->hasVolume());
+  CHECK(window.document()->volume().info.dims[0] == 48);
+
+  QSignalSpy frames(window.view()->viewport(), &VtkViewport::frameRendered);
+  window.view()->render();
+  REQUIRE(waitFor(frames, 30000));
+  const QImage left = window.view()->grab(ScreenshotScope::LeftSide);
+  const QImage right = window.view()->grab(ScreenshotScope::RightSide);
+  REQUIRE_FALSE(left.isNull());
+  CHECK(left.width() > 100);
+  // A black or uniform frame (the classic FBO trap) has no contrast; the sphere has plenty.
+  CHECK(stddevOfLuma(left) > 10.0);
+  CHECK(stddevOfLuma(right) > 10.0);
+  CHECK(window.view()->scene().lastFrameMs(Side::Left) > 0.0);
+  CHECK(window.view()->scene().lastFrameMs(Side::Right) > 0.0);
+  auto* info = window.findChild<QLabel*>("infoText");
+  REQUIRE(info != nullptr);
+  CHECK(info->text().contains("48 × 48 × 48"));
+
+  // A bad file: an error, and the sphere stays loaded.
+  window.openSource("/nonexistent/broken.mhd");
+  REQUIRE(waitFor(loaded, 30000));
+  CHECK_FALSE(loaded.takeFirst().at(0).toBool());
+  CHECK(window.document()->volume().info.dims[0] == 48);
+}

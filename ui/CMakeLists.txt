@@ -1,0 +1,13 @@
+# Qt widgets only: the main window, the Qt 6 <-> VTK viewport bridge and the docks.
+add_library(voxlab_ui STATIC
+  ComparisonView.cpp
+  HistogramWidget.cpp
+  InfoDock.cpp
+  MainWindow.cpp
+  ScreenshotDialog.cpp
+  VtkViewport.cpp)
+target_include_directories(voxlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(voxlab_ui
+  PUBLIC voxlab_app Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PRIVATE voxlab_warnings)
+vtk_module_autoinit(TARGETS voxlab_ui MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,163 @@
+#include "ComparisonView.h"
+
+#include "Document.h"
+#include "OffscreenRender.h"
+#include "VtkViewport.h"
+#include "vtk/MapperCatalog.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QImage>
+#include <QLabel>
+#include <QVBoxLayout>
+
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+
+namespace voxlab {
+
+ComparisonView::ComparisonView(Document* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
+  viewport_ = new VtkViewport(this);
+  viewport_->setObjectName("viewport");
+  scene_ = std::make_unique<ComparisonScene>(viewport_->renderWindow());
+  scene_->setProperty(document_->property());
+
+  auto* header = new QHBoxLayout;
+  header->setContentsMargins(4, 2, 4, 2);
+  auto sideHeader = [&](Side side) {
+    auto* w = new QWidget(this);
+    auto* row = new QHBoxLayout(w);
+    row->setContentsMargins(0, 0, 0, 0);
+    const int i = static_cast<int>(side);
+    row->addWidget(new QLabel(side == Side::Left ? tr("Left:") : tr("Right:"), w));
+    combo_[i] = makeMapperCombo(side);
+    row->addWidget(combo_[i]);
+    time_[i] = new QLabel(tr("—"), w);
+    time_[i]->setObjectName(side == Side::Left ? "leftFrameTime" : "rightFrameTime");
+    time_[i]->setMinimumWidth(110);
+    row->addWidget(time_[i]);
+    row->addStretch(1);
+    return w;
+  };
+  header->addWidget(sideHeader(Side::Left), 1);
+  rightHeader_ = sideHeader(Side::Right);
+  header->addWidget(rightHeader_, 1);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addLayout(header);
+  layout->addWidget(viewport_, 1);
+
+  connect(viewport_, &VtkViewport::frameRendered, this, &ComparisonView::updateTimes);
+  connect(document_, &Document::volumeChanged, this, &ComparisonView::onVolumeChanged);
+  connect(document_, &Document::propertyChanged, this, &ComparisonView::render);
+}
+
+ComparisonView::~ComparisonView() = default;
+
+QComboBox* ComparisonView::makeMapperCombo(Side side) {
+  auto* combo = new QComboBox(this);
+  combo->setObjectName(side == Side::Left ? "leftMapper" : "rightMapper");
+  for (const auto& m : mapperCatalog()) {
+    combo->addItem(QString::fromStdString(m.label), QString::fromStdString(m.id));
+    combo->setItemData(combo->count() - 1, QString::fromStdString(m.description), Qt::ToolTipRole);
+  }
+  combo->setCurrentIndex(combo->findData(QString::fromStdString(scene_->mapperId(side))));
+  connect(combo, &QComboBox::currentIndexChanged, this, [this, combo, side](int) {
+    setMapper(side, combo->currentData().toString().toStdString());
+  });
+  return combo;
+}
+
+void ComparisonView::setMapper(Side side, const std::string& id) {
+  if (!scene_->setMapper(side, id)) {
+    return;
+  }
+  QComboBox* combo = combo_[static_cast<int>(side)];
+  const int index = combo->findData(QString::fromStdString(id));
+  if (combo->currentIndex() != index) {
+    combo->setCurrentIndex(index); // re-enters setMapper, which is then a no-op
+  }
+  time_[static_cast<int>(side)]->setText(tr("—"));
+  emit mapperChanged(side, QString::fromStdString(id));
+  render();
+}
+
+void ComparisonView::setLayout(ViewLayout layout) {
+  scene_->setLayout(layout);
+  rightHeader_->setVisible(layout == ViewLayout::SideBySide);
+  render();
+}
+
+void ComparisonView::onVolumeChanged() {
+  scene_->setInput(document_->volume().image);
+  resetCamera();
+}
+
+void ComparisonView::resetCamera() {
+  if (document_->hasVolume()) {
+    placeCamera(*scene_, document_->volume(), CameraMove{});
+  }
+  render();
+}
+
+void ComparisonView::orbit(double azimuthDeg, double elevationDeg) {
+  vtkCamera* cam = scene_->camera();
+  cam->Azimuth(azimuthDeg);
+  cam->Elevation(elevationDeg);
+  cam->OrthogonalizeViewUp();
+  scene_->renderer(Side::Left)->ResetCameraClippingRange();
+  render();
+}
+
+void ComparisonView::zoom(double factor) {
+  scene_->camera()->Zoom(factor);
+  scene_->renderer(Side::Left)->ResetCameraClippingRange();
+  render();
+}
+
+void ComparisonView::pan(double dxFraction, double dyFraction) {
+  vtkCamera* cam = scene_->camera();
+  double fp[3], pos[3], up[3], right[3], dir[3];
+  cam->GetFocalPoint(fp);
+  cam->GetPosition(pos);
+  cam->GetViewUp(up);
+  cam->GetDirectionOfProjection(dir);
+  right[0] = dir[1] * up[2] - dir[2] * up[1];
+  right[1] = dir[2] * up[0] - dir[0] * up[2];
+  right[2] = dir[0] * up[1] - dir[1] * up[0];
+  const double height = 2.0 * cam->GetDistance() * std::tan(cam->GetViewAngle() * M_PI / 360.0);
+  for (int i = 0; i < 3; ++i) {
+    const double d = (dxFraction * right[i] + dyFraction * up[i]) * height;
+    fp[i] += d;
+    pos[i] += d;
+  }
+  cam->SetFocalPoint(fp);
+  cam->SetPosition(pos);
+  render();
+}
+
+void ComparisonView::render() { viewport_->requestRender(); }
+
+void ComparisonView::updateTimes() {
+  const double ms[2] = {scene_->lastFrameMs(Side::Left), scene_->lastFrameMs(Side::Right)};
+  for (int i = 0; i < 2; ++i) {
+    time_[i]->setText(tr("%1 ms").arg(ms[i], 0, 'f', 1));
+  }
+  emit frameTimesChanged(ms[0], scene_->layout() == ViewLayout::SideBySide ? ms[1] : 0.0);
+}
+
+QImage ComparisonView::grab(ScreenshotScope scope) {
+  QImage full = viewport_->grabFramebuffer();
+  if (scope == ScreenshotScope::WholeView || scene_->layout() == ViewLayout::Single) {
+    return full;
+  }
+  const int half = full.width() / 2;
+  return scope == ScreenshotScope::LeftSide ? full.copy(0, 0, half, full.height())
+                                            : full.copy(half, 0, full.width() - half, full.height());
+}
+
+} // namespace voxlab

@@ -1,0 +1,60 @@
+#pragma once
+// The central view: a header per side (mapper picker and last frame time) above one VtkViewport
+// that shows the ComparisonScene. It knows mappers only through the MapperCatalog.
+#include <QWidget>
+
+#include <memory>
+
+#include "vtk/ComparisonScene.h"
+
+class QComboBox;
+class QLabel;
+class QImage;
+
+namespace voxlab {
+
+class Document;
+class VtkViewport;
+
+enum class ScreenshotScope { WholeView, LeftSide, RightSide };
+
+class ComparisonView : public QWidget {
+  Q_OBJECT
+public:
+  explicit ComparisonView(Document* document, QWidget* parent = nullptr);
+  ~ComparisonView() override;
+
+  ComparisonScene& scene() { return *scene_; }
+  VtkViewport* viewport() const { return viewport_; }
+
+  void setMapper(Side side, const std::string& id);
+  void setLayout(ViewLayout layout);
+  ViewLayout layout() const { return scene_->layout(); }
+
+  void resetCamera();
+  void orbit(double azimuthDeg, double elevationDeg);
+  void zoom(double factor);
+  void pan(double dxFraction, double dyFraction); // fractions of the view height
+  void render();
+
+  // What the window shows now, in device pixels; a side is cropped from the whole view.
+  QImage grab(ScreenshotScope scope);
+
+signals:
+  void mapperChanged(voxlab::Side side, const QString& id);
+  void frameTimesChanged(double leftMs, double rightMs);
+
+private:
+  void onVolumeChanged();
+  void updateTimes();
+  QComboBox* makeMapperCombo(Side side);
+
+  Document* document_;
+  VtkViewport* viewport_;
+  std::unique_ptr<ComparisonScene> scene_;
+  QComboBox* combo_[2];
+  QLabel* time_[2];
+  QWidget* rightHeader_;
+};
+
+} // namespace voxlab
