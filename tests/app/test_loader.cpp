@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <vtkDICOMMRGenerator.h>
+#include <vtkDICOMWriter.h>
 #include <vtkImageData.h>
 #include <vtkMetaImageWriter.h>
 #include <vtkNIFTIImageWriter.h>
@@ -289,4 +291,44 @@ TEST_CASE("the default data set is the head CT, or a generated volume with a rea
     CHECK_THAT(why, Contains("invesalius-examples"));
     CHECK(s.generated);
   }
+}
+
+TEST_CASE("a folder with two DICOM series lists both and loads the one asked for", "[app][dicom]") {
+  const fs::path dir = kOut / "two_series";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto writeSeries = [&](const char* pattern, const char* description, int slices, short base) {
+    auto img = vtkSmartPointer<vtkImageData>::New();
+    img->SetDimensions(16, 12, slices);
+    img->SetSpacing(0.8, 0.8, 2.5);
+    img->AllocateScalars(VTK_SHORT, 1);
+    auto* p = static_cast<short*>(img->GetScalarPointer());
+    for (int i = 0; i < 16 * 12 * slices; ++i) p[i] = static_cast<short>(base + i % 100);
+    vtkNew<vtkDICOMMRGenerator> generator;
+    vtkNew<vtkDICOMWriter> writer;
+    writer->SetGenerator(generator);
+    writer->SetSeriesDescription(description);
+    writer->SetFilePrefix(dir.c_str());
+    writer->SetFilePattern(pattern);
+    writer->SetInputData(img);
+    writer->Write();
+  };
+  writeSeries("%s/A%04.4d.dcm", "first", 5, 10);
+  writeSeries("%s/B%04.4d.dcm", "second", 7, 500);
+
+  std::vector<DicomSeriesInfo> series;
+  std::string error;
+  REQUIRE(findDicomSeries(dir.string(), series, error));
+  REQUIRE(series.size() == 2);
+  int second = series[0].description == "second" ? 0 : 1;
+  CHECK(series[static_cast<std::size_t>(second)].fileCount == 7);
+
+  LoadOptions options;
+  options.dicomSeries = second;
+  const LoadResult r = loadVolume(dir.string(), options);
+  REQUIRE(r.ok);
+  CHECK(r.volume.info.dims[2] == 7);
+  CHECK(r.volume.info.range[0] == 500.0);
+  CHECK_THAT(r.volume.info.spacing[2], WithinAbs(2.5, 1e-3));
+  CHECK_THAT(r.volume.info.note, Contains("of 2"));
 }
