@@ -1,0 +1,95 @@
+#pragma once
+// A copy of the volume in 8^3-cell bricks stored with a one-voxel apron (9^3 voxels each), so
+// the eight corners of any trilinear cell sit in one brick a few cache lines apart, whatever the
+// view direction. Marching along z in the linear layout touches a new page per sample; here a
+// ray stays inside 729 voxels for up to 8 cells. Costs (9/8)^3 = 1.42 times the memory.
+#include <algorithm>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "core/Sampler.h"
+#include "core/Volume.h"
+
+namespace voxlab::core {
+
+template <typename T> class BrickedVolume {
+public:
+  static constexpr int kCells = 8;  // cells per brick edge (the shifts in cell() assume 8)
+  static constexpr int kEdge = 9;   // stored voxels per brick edge (cells + apron)
+  static constexpr std::int64_t kVoxels = kEdge * kEdge * kEdge;
+
+  void build(const VolumeView<T>& v) {
+    nx_ = v.nx;
+    ny_ = v.ny;
+    nz_ = v.nz;
+    auto bricks = [](int n) { return std::max(1, (n - 1 + kCells - 1) / kCells); };
+    bx_ = bricks(nx_);
+    by_ = bricks(ny_);
+    bz_ = bricks(nz_);
+    strideY_ = bx_;
+    strideZ_ = static_cast<std::int64_t>(bx_) * by_;
+    data_.resize(static_cast<std::size_t>(bx_) * by_ * bz_ * kVoxels);
+    T* out = data_.data();
+    for (int bk = 0; bk < bz_; ++bk)
+      for (int bj = 0; bj < by_; ++bj)
+        for (int bi = 0; bi < bx_; ++bi)
+          for (int z = 0; z < kEdge; ++z)
+            for (int y = 0; y < kEdge; ++y) {
+              // The apron and any part past the volume repeat the border voxel.
+              const int sz = std::min(bk * kCells + z, nz_ - 1), sy = std::min(bj * kCells + y, ny_ - 1);
+              const T* row = v.data + v.offset(0, sy, sz);
+              for (int x = 0; x < kEdge; ++x) *out++ = row[std::min(bi * kCells + x, nx_ - 1)];
+            }
+  }
+  bool empty() const { return data_.empty(); }
+  // First corner of the cell whose lowest voxel is (i, j, k).
+  // Indices are never negative here (the samplers clamp), so shifts and masks do the division.
+  [[gnu::always_inline]] inline const T* cell(int i, int j, int k) const {
+    const auto ui = static_cast<unsigned>(i), uj = static_cast<unsigned>(j), uk = static_cast<unsigned>(k);
+    const std::int64_t brick = static_cast<std::int64_t>(uk >> 3) * strideZ_ +
+                               static_cast<std::int64_t>(uj >> 3) * strideY_ + (ui >> 3);
+    return data_.data() + brick * kVoxels + ((uk & 7u) * kEdge + (uj & 7u)) * kEdge + (ui & 7u);
+  }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  int nz() const { return nz_; }
+
+private:
+  std::vector<T> data_;
+  int nx_ = 0, ny_ = 0, nz_ = 0, bx_ = 0, by_ = 0, bz_ = 0;
+  std::int64_t strideY_ = 0, strideZ_ = 0;
+};
+
+// Trilinear sampling from the bricked copy: the same values as TrilinearSampler, bit for bit.
+template <typename T> struct BrickedSampler {
+  using Scalar = T;
+  static constexpr bool kMayBeNaN = std::is_floating_point_v<T>;
+  const BrickedVolume<T>* b = nullptr;
+
+  [[gnu::always_inline]] inline Cell locate(double x, double y, double z) const {
+    Cell c;
+    cellOf(x, b->nx(), c.i, c.fx);
+    cellOf(y, b->ny(), c.j, c.fy);
+    cellOf(z, b->nz(), c.k, c.fz);
+    return c;
+  }
+  [[gnu::always_inline]] inline float operator()(double x, double y, double z) const {
+    return value(locate(x, y, z));
+  }
+  [[gnu::always_inline]] inline float value(const Cell& c) const {
+    constexpr int dy = BrickedVolume<T>::kEdge, dz = dy * dy;
+    const T* p = b->cell(c.i, c.j, c.k);
+    const float fx = c.fx, fy = c.fy, fz = c.fz;
+    const float c000 = static_cast<float>(p[0]), c100 = static_cast<float>(p[1]);
+    const float c010 = static_cast<float>(p[dy]), c110 = static_cast<float>(p[dy + 1]);
+    const float c001 = static_cast<float>(p[dz]), c101 = static_cast<float>(p[dz + 1]);
+    const float c011 = static_cast<float>(p[dz + dy]), c111 = static_cast<float>(p[dz + dy + 1]);
+    const float c00 = c000 + fx * (c100 - c000), c10 = c010 + fx * (c110 - c010);
+    const float c01 = c001 + fx * (c101 - c001), c11 = c011 + fx * (c111 - c011);
+    const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
+    return c0 + fz * (c1 - c0);
+  }
+};
+
+} // namespace voxlab::core

@@ -1,0 +1,62 @@
+#include "core/GradientVolume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace voxlab::core {
+namespace {
+// Central difference along one axis at index i of n, one-sided at the ends, 0 for n == 1.
+template <typename F> float difference(int i, int n, F valueAt) {
+  if (n < 2) {
+    return 0.0f;
+  }
+  if (i == 0) {
+    return valueAt(1) - valueAt(0);
+  }
+  if (i == n - 1) {
+    return valueAt(n - 1) - valueAt(n - 2);
+  }
+  return 0.5f * (valueAt(i + 1) - valueAt(i - 1));
+}
+} // namespace
+
+template <typename T> void GradientVolume::build(const VolumeView<T>& v) {
+  nx_ = v.nx;
+  ny_ = v.ny;
+  nz_ = v.nz;
+  g_.assign(static_cast<std::size_t>(v.voxelCount()), Gradient{});
+  float maxSq = 0.0f;
+  const float sx = static_cast<float>(1.0 / v.spacing[0]);
+  const float sy = static_cast<float>(1.0 / v.spacing[1]);
+  const float sz = static_cast<float>(1.0 / v.spacing[2]);
+  std::size_t k = 0;
+  for (int z = 0; z < nz_; ++z) {
+    for (int y = 0; y < ny_; ++y) {
+      for (int x = 0; x < nx_; ++x, ++k) {
+        Gradient& g = g_[k];
+        g.x = difference(x, nx_, [&](int i) { return static_cast<float>(v.at(i, y, z)); });
+        g.y = difference(y, ny_, [&](int j) { return static_cast<float>(v.at(x, j, z)); });
+        g.z = difference(z, nz_, [&](int l) { return static_cast<float>(v.at(x, y, l)); });
+        const float wx = g.x * sx, wy = g.y * sy, wz = g.z * sz;
+        const float m = wx * wx + wy * wy + wz * wz;
+        if (m > maxSq) { // NaN never compares greater, so it cannot poison the maximum
+          maxSq = m;
+        }
+      }
+    }
+  }
+  maxMagnitude_ = std::isfinite(maxSq) ? std::sqrt(maxSq) : 0.0f;
+}
+
+Gradient GradientVolume::sampleNearest(double x, double y, double z) const {
+  auto idx = [](double p, int n) { return std::clamp(static_cast<int>(std::floor(p + 0.5)), 0, n - 1); };
+  return at(idx(x, nx_), idx(y, ny_), idx(z, nz_));
+}
+
+template void GradientVolume::build<std::uint8_t>(const VolumeView<std::uint8_t>&);
+template void GradientVolume::build<std::int16_t>(const VolumeView<std::int16_t>&);
+template void GradientVolume::build<std::uint16_t>(const VolumeView<std::uint16_t>&);
+template void GradientVolume::build<float>(const VolumeView<float>&);
+
+} // namespace voxlab::core

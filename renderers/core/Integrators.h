@@ -1,0 +1,380 @@
+#pragma once
+// One integrator per mode, each integrating one segment [t0, t1] of a ray and compositing its
+// result under what the ray has accumulated so far (front to back, premultiplied colour). The
+// mode, the sampler and the shading choice are template parameters: the ray caster picks one
+// instantiation per side before any ray is cast, so the sample loops hold no mode switch.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/BrickGrid.h"
+#include "core/BrickedVolume.h"
+#include "core/GradientVolume.h"
+#include "core/Ray.h"
+#include "core/RenderParams.h"
+#include "core/Sampler.h"
+#include "core/Shading.h"
+
+namespace voxlab::core {
+
+struct Accum {
+  float r = 0, g = 0, b = 0, a = 0; // premultiplied
+  void under(float cr, float cg, float cb, float ca) { // add a premultiplied colour behind
+    const float w = 1.0f - a;
+    r += w * cr;
+    g += w * cg;
+    b += w * cb;
+    a += w * ca;
+  }
+};
+
+struct FrameContext {
+  const GradientVolume* gradients = nullptr;
+  const BrickGrid* bricks = nullptr;
+  Mat3 normalFromIndex;
+  double step = 1.0;
+  double unitDistance = 1.0;
+  float earlyTerminationAlpha = 0.99f;
+  Vec3 sliceCenter;     // world: the volume centre
+  Vec3 sliceNormal;     // world: the view direction
+  int dims[3] = {1, 1, 1};
+};
+
+struct SideContext {
+  const SideParams* params = nullptr;
+  TransferTable stepTable;           // opacity per sample step
+  std::vector<std::uint8_t> visible; // per brick: can this side see anything in it
+  bool skip = false;
+  float maxGradient = 0.0f;
+  std::vector<float> levoyStepAlpha; // opacity-per-unit -> opacity-per-step, 0..1 in kLevoyLut
+  HeadlightShader shader;            // set up only when the side shades
+  static constexpr int kLevoyLut = 1024;
+};
+
+using SegmentFn = void (*)(const void* sampler, const FrameContext&, const SideContext&,
+                           const Ray&, double t0, double t1, Accum&);
+
+namespace detail {
+
+template <typename T>
+[[gnu::always_inline]] inline Gradient gradientAt(const GradientVolume& g, const TrilinearSampler<T>&, const Cell& c) {
+  return g.sampleCell(c);
+}
+template <typename T>
+[[gnu::always_inline]] inline Gradient gradientAt(const GradientVolume& g, const BrickedSampler<T>&, const Cell& c) {
+  return g.sampleCell(c);
+}
+template <typename T>
+[[gnu::always_inline]] inline Gradient gradientAt(const GradientVolume& g, const NearestSampler<T>&, const Cell& c) {
+  return g.at(c.i, c.j, c.k);
+}
+
+template <class S, bool Shade>
+[[gnu::always_inline]] inline Rgb shaded(const S& s, const FrameContext& f, const SideContext& sc,
+                                         const Ray& ray, const Cell& cell, Rgb c) {
+  if constexpr (Shade) {
+    const Gradient gi = gradientAt(*f.gradients, s, cell);
+    const Vec3 n = f.normalFromIndex * Vec3{gi.x, gi.y, gi.z};
+    return sc.shader.shade(n, ray.worldDirection * -1.0, c); // headlight: light at the camera
+  } else {
+    (void)s, (void)f, (void)sc, (void)ray, (void)cell;
+    return c;
+  }
+}
+
+template <class S> float worldGradient(const S& s, const FrameContext& f, const Cell& cell) {
+  const Gradient gi = gradientAt(*f.gradients, s, cell);
+  return static_cast<float>(length(f.normalFromIndex * Vec3{gi.x, gi.y, gi.z}));
+}
+
+// 1 / direction per axis, infinite where the ray does not move: computed once per segment so
+// brick walks multiply instead of divide.
+inline Vec3 inverse(Vec3 d) {
+  return {d.x != 0.0 ? 1.0 / d.x : INFINITY, d.y != 0.0 ? 1.0 / d.y : INFINITY,
+          d.z != 0.0 ? 1.0 / d.z : INFINITY};
+}
+
+// The t at which the ray leaves the brick holding position p (index space).
+inline double brickExit(const Ray& ray, Vec3 p, const BrickGrid& b, double t, Vec3 inv) {
+  const int nb[3] = {b.bx(), b.by(), b.bz()};
+  double exit = 1e300;
+  for (int a = 0; a < 3; ++a) {
+    const double d = ray.direction[a];
+    if (d == 0.0) continue;
+    const int i = BrickGrid::brickOf(p[a], nb[a]);
+    const double face = static_cast<double>((d > 0 ? i + 1 : i) * BrickGrid::kBrick);
+    exit = std::min(exit, t + (face - p[a]) * inv[a]);
+  }
+  return exit;
+}
+
+// Brick of a located cell (cells 8b..8b+7 belong to brick b; the clamp covers nearest
+// sampling's last voxel).
+inline std::size_t brickOfCell(const BrickGrid& b, const Cell& c) {
+  return b.index(std::min(c.i / BrickGrid::kBrick, b.bx() - 1), std::min(c.j / BrickGrid::kBrick, b.by() - 1),
+                 std::min(c.k / BrickGrid::kBrick, b.bz() - 1));
+}
+
+inline std::size_t brickAt(const BrickGrid& b, Vec3 p) {
+  return b.index(BrickGrid::brickOf(p.x, b.bx()), BrickGrid::brickOf(p.y, b.by()),
+                 BrickGrid::brickOf(p.z, b.bz()));
+}
+
+// Number of whole steps in [t0, t1] (at least 0).
+inline long long stepsIn(double t0, double t1, double dt) {
+  const double n = std::floor((t1 - t0) / dt);
+  return n > 0 ? static_cast<long long>(n) : 0;
+}
+
+} // namespace detail
+
+// Front-to-back compositing with a 1D transfer function. Midpoint rule: sample k stands for
+// [t0 + k dt, t0 + (k+1) dt]; a shorter last interval gets its opacity corrected for its length.
+template <class S, bool Shade>
+void compositeSegment(const void* sp, const FrameContext& f, const SideContext& sc, const Ray& ray,
+                      double t0, double t1, Accum& acc) {
+  const S& s = *static_cast<const S*>(sp);
+  const SideParams& side = *sc.params;
+  const double dt = f.step;
+  const long long n = detail::stepsIn(t0, t1, dt);
+  const double rest = (t1 - t0) - static_cast<double>(n) * dt;
+  for (long long k = 0; k <= n; ++k) {
+    const bool last = k == n;
+    if (last && !(rest > 1e-9 * dt)) break;
+    const double t = last ? t0 + static_cast<double>(n) * dt + 0.5 * rest
+                          : t0 + (static_cast<double>(k) + 0.5) * dt;
+    const Vec3 p = ray.at(t);
+    const Cell cell = s.locate(p.x, p.y, p.z);
+    if (sc.skip && !sc.visible[detail::brickOfCell(*f.bricks, cell)]) {
+      const double exit = detail::brickExit(ray, p, *f.bricks, t, detail::inverse(ray.direction));
+      const double next = std::ceil((exit - t0) / dt - 0.5); // first midpoint past the exit
+      k = std::max(k, static_cast<long long>(next) - 1);
+      continue;
+    }
+    const float v = s.value(cell);
+    if constexpr (S::kMayBeNaN) {
+      if (std::isnan(v)) continue; // NaN voxels are transparent
+    }
+    const Rgba& e = sc.stepTable.lookup(v);
+    float alpha = e.a;
+    if (last) {
+      const Rgba& u = side.transfer.lookup(v);
+      alpha = static_cast<float>(1.0 - std::pow(1.0 - std::min(1.0f, u.a), rest / f.unitDistance));
+    }
+    if (alpha <= 0.0f) continue; // shading only for samples that contribute
+    const Rgb c = detail::shaded<S, Shade>(s, f, sc, ray, cell, Rgb{e.r, e.g, e.b});
+    acc.under(c.r * alpha, c.g * alpha, c.b * alpha, alpha);
+    if (acc.a >= f.earlyTerminationAlpha) break;
+  }
+}
+
+// Levoy's gradient-magnitude weighted opacity, composited front to back like compositeSegment.
+template <class S, bool Shade>
+void levoySegment(const void* sp, const FrameContext& f, const SideContext& sc, const Ray& ray,
+                  double t0, double t1, Accum& acc) {
+  const S& s = *static_cast<const S*>(sp);
+  const SideParams& side = *sc.params;
+  const LevoyParams& lp = side.levoy;
+  const double dt = f.step;
+  const long long n = detail::stepsIn(t0, t1, dt);
+  const double rest = (t1 - t0) - static_cast<double>(n) * dt;
+  const float lutScale = static_cast<float>(SideContext::kLevoyLut - 1);
+  for (long long k = 0; k <= n; ++k) {
+    const bool last = k == n;
+    if (last && !(rest > 1e-9 * dt)) break;
+    const double t = last ? t0 + static_cast<double>(n) * dt + 0.5 * rest
+                          : t0 + (static_cast<double>(k) + 0.5) * dt;
+    const Vec3 p = ray.at(t);
+    const Cell cell = s.locate(p.x, p.y, p.z);
+    if (sc.skip && !sc.visible[detail::brickOfCell(*f.bricks, cell)]) {
+      const double exit = detail::brickExit(ray, p, *f.bricks, t, detail::inverse(ray.direction));
+      k = std::max(k, static_cast<long long>(std::ceil((exit - t0) / dt - 0.5)) - 1);
+      continue;
+    }
+    const float v = s.value(cell);
+    if constexpr (S::kMayBeNaN) {
+      if (std::isnan(v)) continue;
+    }
+    const float unitAlpha = levoyOpacity(lp, v, detail::worldGradient(s, f, cell), sc.maxGradient);
+    if (unitAlpha <= 0.0f) continue;
+    const float alpha =
+        last ? static_cast<float>(1.0 - std::pow(1.0 - std::min(1.0f, unitAlpha), rest / f.unitDistance))
+             : sc.levoyStepAlpha[static_cast<std::size_t>(std::min(1.0f, unitAlpha) * lutScale + 0.5f)];
+    const Rgb c = detail::shaded<S, Shade>(s, f, sc, ray, cell, Rgb{lp.color.r, lp.color.g, lp.color.b});
+    acc.under(c.r * alpha, c.g * alpha, c.b * alpha, alpha);
+    if (acc.a >= f.earlyTerminationAlpha) break;
+  }
+}
+
+// Maximum (Max = true) or minimum intensity projection: samples at t0 + k dt and at t1, the
+// extreme value is coloured by the transfer function. Never terminates early. With empty-space
+// skipping the bricks the segment crosses are visited most promising first (MIP is order-free),
+// and the walk stops once no remaining brick's range can beat the running extreme; the sample
+// positions are the same as without skipping, so is the result.
+template <class S, bool Max>
+void projectionSegment(const void* sp, const FrameContext& f, const SideContext& sc, const Ray& ray,
+                       double t0, double t1, Accum& acc) {
+  const S& s = *static_cast<const S*>(sp);
+  const double dt = f.step;
+  const long long n = detail::stepsIn(t0, t1, dt);
+  const long long kLast = t1 - (t0 + static_cast<double>(n) * dt) > 1e-9 * dt ? n + 1 : n;
+  float best = Max ? -INFINITY : INFINITY;
+  bool any = false;
+  const Vec3 base = ray.at(t0), stride = ray.direction * dt;
+  auto take = [&](long long k) __attribute__((always_inline)) {
+    const double kd = static_cast<double>(k);
+    const Vec3 p = k <= n ? Vec3{base.x + kd * stride.x, base.y + kd * stride.y, base.z + kd * stride.z}
+                          : ray.at(t1);
+    const float v = s(p.x, p.y, p.z);
+    if (Max ? v > best : v < best) { // NaN never wins
+      best = v;
+      any = true;
+    }
+  };
+  struct Span {
+    float bound;
+    long long k0, k1;
+  };
+  constexpr int kMaxSpans = 512;
+  Span spans[kMaxSpans];
+  int count = 0;
+  if (sc.skip) {
+    const BrickGrid& g = *f.bricks;
+    const Vec3 inv = detail::inverse(ray.direction);
+    double t = t0;
+    const double nudge = 1e-6 * BrickGrid::kBrick; // step off a brick face before locating
+    for (int guard = 0; t < t1 && count < kMaxSpans && guard < 4 * kMaxSpans; ++guard) {
+      const Vec3 p = ray.at(std::min(t1, t + nudge));
+      const std::size_t b = detail::brickAt(g, p);
+      double exit = std::min(t1, detail::brickExit(ray, p, g, t + nudge, inv));
+      if (!(exit > t)) exit = std::min(t1, t + nudge);
+      // One sample of overlap on each side absorbs rounding at the faces.
+      const long long k0 = std::max(0LL, static_cast<long long>(std::floor((t - t0) / dt)) - 1);
+      long long k1 = std::min(n, static_cast<long long>(std::ceil((exit - t0) / dt)) + 1);
+      if (exit >= t1) k1 = kLast;
+      spans[count++] = {Max ? g.maximum(b) : g.minimum(b), k0, k1};
+      t = exit;
+    }
+    if (t < t1) count = 0; // too many bricks on this ray: fall back to the plain walk
+  }
+  if (count == 0) {
+    for (long long k = 0; k <= kLast; ++k) take(k);
+  } else {
+    std::sort(spans, spans + count, [](const Span& a, const Span& b) {
+      return Max ? a.bound > b.bound : a.bound < b.bound;
+    });
+    for (int i = 0; i < count; ++i) {
+      if (any && (Max ? spans[i].bound <= best : spans[i].bound >= best)) break;
+      for (long long k = spans[i].k0; k <= spans[i].k1; ++k) take(k);
+    }
+  }
+  if (!any) return;
+  const Rgba& e = sc.params->transfer.lookup(best);
+  acc.under(e.r * e.a, e.g * e.a, e.b * e.a, e.a);
+}
+
+// Where the ray first crosses the iso value within [t0, t1]: samples at t0 + k dt and t1; a
+// sign change between two samples (or a sample exactly at the value) brackets the crossing,
+// which regula falsi alternated with bisection then refines (when IsoParams::refineHit) to far
+// below 1e-3 voxel. Returns false when there is no crossing.
+template <class S>
+bool findIsoCrossing(const S& s, const FrameContext& f, const SideContext& sc, const Ray& ray,
+                     double t0, double t1, double& tHit) {
+  const IsoParams& iso = sc.params->iso;
+  const double dt = f.step;
+  const long long n = detail::stepsIn(t0, t1, dt);
+  double tPrev = t0;
+  float fPrev = 0.0f;
+  bool havePrev = false;
+  auto valueAt = [&](double t) {
+    const Vec3 p = ray.at(t);
+    return s(p.x, p.y, p.z) - iso.value;
+  };
+  for (long long k = 0; k <= n + 1; ++k) {
+    const double t = k <= n ? t0 + static_cast<double>(k) * dt : t1;
+    if (k == n + 1 && !(t1 - (t0 + static_cast<double>(n) * dt) > 1e-9 * dt)) break;
+    if (sc.skip && !sc.visible[detail::brickAt(*f.bricks, ray.at(t))]) {
+      // The whole brick lies on one side of the iso value, and so does its exit face: restart
+      // the bracket there so a crossing just past the face is not missed.
+      const double exit = std::min(t1, detail::brickExit(ray, ray.at(t), *f.bricks, t, detail::inverse(ray.direction)));
+      const long long next = static_cast<long long>(std::floor((exit - t0) / dt));
+      if (next > k) {
+        tPrev = exit;
+        fPrev = valueAt(exit);
+        havePrev = !std::isnan(fPrev);
+        k = next;
+        continue;
+      }
+    }
+    const float fv = valueAt(t);
+    if (fv == 0.0f) {
+      tHit = t;
+      return true;
+    }
+    if (havePrev && ((fPrev < 0.0f && fv > 0.0f) || (fPrev > 0.0f && fv < 0.0f))) {
+      if (!iso.refineHit) {
+        tHit = t;
+        return true;
+      }
+      double a = tPrev, b = t;
+      float fa = fPrev;
+      for (int it = 0; it < 40 && (b - a) > 1e-9 * dt; ++it) {
+        const float fb = valueAt(b);
+        double m = it % 2 == 0 ? a + (b - a) * (fa / (fa - fb)) : 0.5 * (a + b);
+        if (!(m > a && m < b)) m = 0.5 * (a + b);
+        const float fm = valueAt(m);
+        if (fm == 0.0f) {
+          a = b = m;
+          break;
+        }
+        if ((fm < 0.0f) == (fa < 0.0f)) {
+          a = m;
+          fa = fm;
+        } else {
+          b = m;
+        }
+      }
+      tHit = 0.5 * (a + b);
+      return true;
+    }
+    havePrev = !std::isnan(fv); // no crossing through a NaN
+    tPrev = t;
+    fPrev = fv;
+  }
+  return false;
+}
+
+// First crossing of the iso value, refined between the two samples that bracket it.
+template <class S, bool Shade>
+void isoSegment(const void* sp, const FrameContext& f, const SideContext& sc, const Ray& ray,
+                double t0, double t1, Accum& acc) {
+  const S& s = *static_cast<const S*>(sp);
+  const IsoParams& iso = sc.params->iso;
+  double tHit = t0;
+  if (!findIsoCrossing(s, f, sc, ray, t0, t1, tHit)) return;
+  const Vec3 p = ray.at(tHit);
+  const Rgb c = detail::shaded<S, Shade>(s, f, sc, ray, s.locate(p.x, p.y, p.z), Rgb{iso.r, iso.g, iso.b});
+  acc.under(c.r, c.g, c.b, 1.0f);
+}
+
+// The course's slicer: the plane through the volume centre facing the camera, coloured by the
+// transfer function.
+template <class S>
+void slicerSegment(const void* sp, const FrameContext& f, const SideContext& sc, const Ray& ray,
+                   double t0, double t1, Accum& acc) {
+  const S& s = *static_cast<const S*>(sp);
+  const double denom = dot(ray.worldDirection, f.sliceNormal);
+  if (denom == 0.0) return;
+  const double t = dot(f.sliceCenter - ray.worldOrigin, f.sliceNormal) / denom;
+  if (!(t >= t0 && t <= t1)) return;
+  const Vec3 p = ray.at(t);
+  const float v = s(p.x, p.y, p.z);
+  if constexpr (S::kMayBeNaN) {
+    if (std::isnan(v)) return;
+  }
+  const Rgba& e = sc.params->transfer.lookup(v);
+  acc.under(e.r * e.a, e.g * e.a, e.b * e.a, e.a);
+}
+
+} // namespace voxlab::core

@@ -1,0 +1,61 @@
+#include "core/Ray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace voxlab::core {
+
+bool clipToBox(Ray& ray, const int dims[3], double t0, double t1) {
+
+  for (int a = 0; a < 3; ++a) {
+    const double o = ray.origin[a];
+    const double d = ray.direction[a];
+    const double hi = static_cast<double>(dims[a] - 1);
+    if (d == 0.0) {
+      if (o < 0.0 || o > hi) {
+        t0 = 1.0;
+        t1 = 0.0;
+        break;
+      }
+      continue;
+    }
+    double ta = (0.0 - o) / d;
+    double tb = (hi - o) / d;
+    if (ta > tb) {
+      std::swap(ta, tb);
+    }
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  ray.tNear = t0;
+  ray.tFar = t1;
+  if (!(t0 <= t1)) { // also catches NaN from a degenerate camera
+    ray.tNear = 1.0;
+    ray.tFar = 0.0;
+    return false;
+  }
+  return true;
+}
+
+Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3]) {
+  const double nx = 2.0 * (g.originX + px + 0.5) / g.viewportWidth - 1.0;
+  const double ny = 2.0 * (g.originY + py + 0.5) / g.viewportHeight - 1.0;
+  const Vec3 nearW = g.worldFromNdc.transformPoint({nx, ny, -1.0});
+  const Vec3 farW = g.worldFromNdc.transformPoint({nx, ny, 1.0});
+  Ray r;
+  const Vec3 dW = farW - nearW;
+  const double len = length(dW);
+  if (!(len > 0.0) || !std::isfinite(len)) {
+    return r; // empty
+  }
+  r.worldOrigin = nearW;
+  r.worldDirection = dW * (1.0 / len);
+  r.origin = g.indexFromWorld.transformPoint(nearW);
+  const Vec3 farI = g.indexFromWorld.transformPoint(farW);
+  r.direction = (farI - r.origin) * (1.0 / len);
+  clipToBox(r, dims, 0.0, len);
+  return r;
+}
+
+} // namespace voxlab::core

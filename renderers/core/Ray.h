@@ -1,0 +1,39 @@
+#pragma once
+// Rays in two spaces at once: index space (where the volume is sampled) and world space
+// (where steps, opacity and lighting are measured). t is world distance along the ray.
+#include "core/Math.h"
+
+namespace voxlab::core {
+
+struct Ray {
+  Vec3 origin;     // index space position at t = 0
+  Vec3 direction;  // index space change per unit of world distance
+  Vec3 worldOrigin;
+  Vec3 worldDirection; // unit length
+  double tNear = 0, tFar = -1; // the part inside the volume box; empty when tNear > tFar
+
+  bool hit() const { return tNear <= tFar; }
+  Vec3 at(double t) const { return origin + direction * t; }
+};
+
+// Clips [t0, t1] of the ray to the box [0, n-1] per axis (the volume's sample points). A
+// direction component of 0 keeps the interval when the origin lies within that slab (boundary
+// included) and empties it otherwise, so rays parallel to a face and rays through corners and
+// edges are handled without 0 * inf. Returns false (and an empty interval) on a miss.
+bool clipToBox(Ray& ray, const int dims[3], double t0, double t1);
+
+// What the ray caster needs of the camera and the volume placement.
+struct FrameGeometry {
+  Mat4 worldFromNdc; // inverse of the camera's composite projection (NDC -> world)
+  Mat4 indexFromWorld;
+  Mat3 normalFromIndex; // world-space normal from an index-space gradient: (A^-1)^T
+  int viewportWidth = 1, viewportHeight = 1; // in image pixels (after coarsening)
+  int originX = 0, originY = 0;              // first rendered pixel within the viewport
+  Vec3 worldCenter; // centre of the volume box in world coordinates (the slicer's plane)
+};
+
+// The ray through the centre of image pixel (px, py), relative to originX/originY, clipped to
+// the box of a volume with `dims` voxels.
+Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3]);
+
+} // namespace voxlab::core

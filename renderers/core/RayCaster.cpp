@@ -1,0 +1,227 @@
+#include "core/RayCaster.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace voxlab::core {
+
+// The bound volume and its two samplers, type-erased behind a small interface so that only
+// set-up (never a sample) goes through a virtual call.
+struct RayCaster::Bound {
+  virtual ~Bound() = default;
+  virtual void buildGradients(GradientVolume& g) const = 0;
+  virtual void buildBricks(BrickGrid& b) const = 0;
+  virtual void buildBricked() = 0; // the bricked copy trilinear sampling reads
+  virtual const void* sampler(Interpolation i) const = 0;
+  virtual SegmentFn segment(RenderMode mode, Interpolation i, bool shade) const = 0;
+  int dims[3] = {0, 0, 0};
+  double spacing[3] = {1, 1, 1};
+};
+
+namespace {
+
+template <class S> SegmentFn segmentFor(RenderMode mode, bool shade) {
+  switch (mode) {
+  case RenderMode::Slicer: return &slicerSegment<S>;
+  case RenderMode::Mip: return &projectionSegment<S, true>;
+  case RenderMode::MinIp: return &projectionSegment<S, false>;
+  case RenderMode::Composite: return shade ? &compositeSegment<S, true> : &compositeSegment<S, false>;
+  case RenderMode::Isosurface: return shade ? &isoSegment<S, true> : &isoSegment<S, false>;
+  case RenderMode::Levoy: return shade ? &levoySegment<S, true> : &levoySegment<S, false>;
+  }
+  return nullptr;
+}
+
+template <typename T> struct TypedBound final : RayCaster::Bound {
+  VolumeView<T> view;
+  NearestSampler<T> nearest;
+  BrickedVolume<T> bricked;
+  BrickedSampler<T> linear;
+  void buildGradients(GradientVolume& g) const override { g.build(view); }
+  void buildBricks(BrickGrid& b) const override { b.build(view); }
+  void buildBricked() override {
+    if (bricked.empty()) bricked.build(view);
+    linear.b = &bricked;
+  }
+  const void* sampler(Interpolation i) const override {
+    return i == Interpolation::Nearest ? static_cast<const void*>(&nearest) : &linear;
+  }
+  SegmentFn segment(RenderMode mode, Interpolation i, bool shade) const override {
+    return i == Interpolation::Nearest ? segmentFor<NearestSampler<T>>(mode, shade)
+                                       : segmentFor<BrickedSampler<T>>(mode, shade);
+  }
+};
+
+template <typename T>
+std::unique_ptr<RayCaster::Bound> bind(const void* data, const int dims[3], const double spacing[3]) {
+  auto b = std::make_unique<TypedBound<T>>();
+  b->view.data = static_cast<const T*>(data);
+  b->view.nx = dims[0];
+  b->view.ny = dims[1];
+  b->view.nz = dims[2];
+  for (int i = 0; i < 3; ++i) {
+    b->view.spacing[i] = spacing[i] > 0 ? spacing[i] : 1.0;
+    b->dims[i] = dims[i];
+    b->spacing[i] = b->view.spacing[i];
+  }
+  b->nearest.v = b->view;
+  return b;
+}
+
+std::uint8_t toByte(float v) {
+  const float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; // NaN -> 0
+  return static_cast<std::uint8_t>(c * 255.0f + 0.5f);
+}
+} // namespace
+
+RayCaster::RayCaster() = default;
+RayCaster::~RayCaster() = default;
+
+void RayCaster::setVolume(ScalarKind kind, const void* data, const int dims[3],
+                          const double spacing[3], std::uint64_t version) {
+  // The mapper binds every frame: keep the bound volume (and its bricked copy) when nothing
+  // about the data changed.
+  if (bound_ && version == version_ && kind == kind_ && data == data_ &&
+      std::equal(dims, dims + 3, bound_->dims) && std::equal(spacing, spacing + 3, bound_->spacing)) {
+    return;
+  }
+  kind_ = kind;
+  data_ = data;
+  switch (kind) {
+  case ScalarKind::UInt8: bound_ = bind<std::uint8_t>(data, dims, spacing); break;
+  case ScalarKind::Int16: bound_ = bind<std::int16_t>(data, dims, spacing); break;
+  case ScalarKind::UInt16: bound_ = bind<std::uint16_t>(data, dims, spacing); break;
+  case ScalarKind::Float32: bound_ = bind<float>(data, dims, spacing); break;
+  }
+  if (version != version_) {
+    gradientsValid_ = bricksValid_ = false;
+  }
+  version_ = version;
+}
+
+bool RayCaster::hasVolume() const { return static_cast<bool>(bound_); }
+
+void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePlan& plan) {
+  ctx.params = &p;
+  ctx.stepTable = p.transfer.correctedForStep(params_.step, params_.unitDistance);
+  ctx.maxGradient = gradientsValid_ ? gradients_.maxWorldMagnitude() : 0.0f;
+  ctx.skip = plan.emptySpaceSkipping && bricksValid_;
+  if (plan.shading) ctx.shader.setup(p.lighting);
+  if (p.mode == RenderMode::Levoy) {
+    ctx.levoyStepAlpha.resize(SideContext::kLevoyLut);
+    const double e = params_.unitDistance > 0 ? params_.step / params_.unitDistance : 1.0;
+    for (int i = 0; i < SideContext::kLevoyLut; ++i) {
+      const double a = static_cast<double>(i) / (SideContext::kLevoyLut - 1);
+      ctx.levoyStepAlpha[static_cast<std::size_t>(i)] = a >= 1.0 ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - a, e));
+    }
+  }
+  ctx.visible.clear();
+  if (!ctx.skip || p.mode == RenderMode::Mip || p.mode == RenderMode::MinIp) {
+    return; // projections test the brick range against the running extreme instead
+  }
+  ctx.visible.resize(bricks_.count());
+  for (std::size_t b = 0; b < bricks_.count(); ++b) {
+    const float lo = bricks_.minimum(b), hi = bricks_.maximum(b);
+    bool v = true;
+    switch (p.mode) {
+    case RenderMode::Composite: v = ctx.stepTable.maxOpacity(lo, hi) > 0.0f; break;
+    case RenderMode::Isosurface: v = lo <= p.iso.value && p.iso.value <= hi; break;
+    case RenderMode::Levoy:
+      v = p.levoy.color.a > 0.0f && lo <= p.levoy.baseIntensity + p.levoy.radius &&
+          hi >= p.levoy.baseIntensity - p.levoy.radius;
+      break;
+    default: break;
+    }
+    ctx.visible[b] = v ? 1 : 0;
+  }
+}
+
+void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometry) {
+  params_ = params;
+  if (!(params_.step > 0.0)) params_.step = 1.0;
+  if (!(params_.unitDistance > 0.0)) params_.unitDistance = 1.0;
+  geometry_ = geometry;
+  plan_ = makePlan(params_);
+  if (!bound_) return;
+  if (plan_.gradientVolume && !gradientsValid_) {
+    bound_->buildGradients(gradients_);
+    gradientsValid_ = true;
+    ++gradientBuilds_;
+  }
+  if (params_.interpolation == Interpolation::Trilinear) {
+    bound_->buildBricked(); // kept with the bound volume, rebuilt when setVolume() rebinds
+  }
+  if (plan_.brickGrid && !bricksValid_) {
+    bound_->buildBricks(bricks_);
+    bricksValid_ = true;
+  }
+  frame_ = FrameContext{};
+  frame_.gradients = gradientsValid_ ? &gradients_ : nullptr;
+  frame_.bricks = bricksValid_ ? &bricks_ : nullptr;
+  frame_.normalFromIndex = geometry.normalFromIndex;
+  frame_.step = params_.step;
+  frame_.unitDistance = params_.unitDistance;
+  frame_.earlyTerminationAlpha = params_.earlyTerminationAlpha;
+  for (int i = 0; i < 3; ++i) frame_.dims[i] = bound_->dims[i];
+  // The slicer's plane: through the volume centre, facing the camera along the centre ray.
+  const Ray centre = pixelRay(geometry, geometry.viewportWidth / 2 - geometry.originX,
+                              geometry.viewportHeight / 2 - geometry.originY, bound_->dims);
+  frame_.sliceNormal = centre.worldDirection;
+  frame_.sliceCenter = geometry.worldCenter;
+  prepareSide(front_, params_.front, plan_.front);
+  frontFn_ = bound_->segment(params_.front.mode, params_.interpolation, plan_.front.shading);
+  if (plan_.cutPlane) {
+    prepareSide(back_, params_.back, plan_.back);
+    backFn_ = bound_->segment(params_.back.mode, params_.interpolation, plan_.back.shading);
+  }
+}
+
+Ray RayCaster::pixel(int px, int py) const {
+  return pixelRay(geometry_, px, py, bound_ ? bound_->dims : frame_.dims);
+}
+
+Rgba RayCaster::castRay(const Ray& ray) const {
+  Accum acc;
+  if (!bound_ || !ray.hit()) return {};
+  const void* s = bound_->sampler(params_.interpolation);
+  if (!plan_.cutPlane) {
+    frontFn_(s, frame_, front_, ray, ray.tNear, ray.tFar, acc);
+    return {acc.r, acc.g, acc.b, acc.a};
+  }
+  // Signed distance to the plane along the ray: offset + t * rate (world units).
+  const Vec3 n = params_.plane.normal;
+  const double nl = length(n);
+  const Vec3 un = nl > 0 ? n * (1.0 / nl) : Vec3{0, 0, 1};
+  const double offset = dot(ray.worldOrigin - params_.plane.point, un);
+  const double rate = dot(ray.worldDirection, un);
+  auto sideAt = [&](double t) { return offset + t * rate >= 0.0; }; // true: front side
+  auto run = [&](bool frontSide, double a, double b) {
+    if (b < a || acc.a >= frame_.earlyTerminationAlpha) return;
+    if (frontSide) frontFn_(s, frame_, front_, ray, a, b, acc);
+    else backFn_(s, frame_, back_, ray, a, b, acc);
+  };
+  const double tPlane = rate != 0.0 ? -offset / rate : -1.0;
+  if (rate == 0.0 || !(tPlane > ray.tNear && tPlane < ray.tFar)) {
+    run(sideAt(0.5 * (ray.tNear + ray.tFar)), ray.tNear, ray.tFar);
+  } else {
+    run(sideAt(ray.tNear), ray.tNear, tPlane);
+    run(sideAt(ray.tFar), tPlane, ray.tFar);
+  }
+  return {acc.r, acc.g, acc.b, acc.a};
+}
+
+void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride) const {
+  for (int y = y0; y < y1; ++y) {
+    std::uint8_t* row = image + (static_cast<std::size_t>(y) * stride) * 4;
+    for (int x = x0; x < x1; ++x) {
+      const Rgba c = castRay(pixel(x, y));
+      std::uint8_t* p = row + static_cast<std::size_t>(x) * 4;
+      p[0] = toByte(c.r);
+      p[1] = toByte(c.g);
+      p[2] = toByte(c.b);
+      p[3] = toByte(c.a);
+    }
+  }
+}
+
+} // namespace voxlab::core

@@ -1,0 +1,66 @@
+#pragma once
+// The CPU ray caster: binds a volume, prepares a frame from RenderParams (the plan, derived
+// data, per-step tables, one integrator per side) and renders image tiles. prepare() runs on
+// one thread; renderTile() may run on many threads at once for disjoint tiles, and every pixel
+// is computed independently, so the image does not depend on the tiling or thread count.
+#include <cstdint>
+#include <memory>
+
+#include "core/Integrators.h"
+#include "core/Ray.h"
+#include "core/RenderParams.h"
+#include "core/RenderPlan.h"
+#include "core/Volume.h"
+
+namespace voxlab::core {
+
+class RayCaster {
+public:
+  RayCaster();
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  // The data is not copied and must outlive the frames. Derived data (gradients, bricks) is
+  // rebuilt only when `version` (e.g. the image's MTime) or the geometry changes.
+  void setVolume(ScalarKind kind, const void* data, const int dims[3], const double spacing[3],
+                 std::uint64_t version);
+  bool hasVolume() const;
+
+  void prepare(const RenderParams& params, const FrameGeometry& geometry);
+  const RenderPlan& plan() const { return plan_; }
+
+  // Pixels [x0, x1) x [y0, y1) relative to the geometry's origin, written as premultiplied
+  // RGBA8 at image[(y * stride + x) * 4].
+  void renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride) const;
+
+  // One ray, for tests and the ray probe: premultiplied RGBA in [0, 1].
+  Rgba castRay(const Ray& ray) const;
+  Ray pixel(int px, int py) const;
+
+  // How often the gradient volume was built: lets tests check the cache.
+  int gradientBuilds() const { return gradientBuilds_; }
+
+  struct Bound; // the volume with its scalar type resolved (defined in the .cpp)
+
+private:
+  SegmentFn select(const SidePlan& plan) const;
+  void prepareSide(SideContext& ctx, const SideParams& params, const SidePlan& plan);
+
+  std::unique_ptr<Bound> bound_;
+  ScalarKind kind_ = ScalarKind::UInt8;
+  const void* data_ = nullptr;
+  RenderParams params_;
+  RenderPlan plan_;
+  FrameGeometry geometry_;
+  FrameContext frame_;
+  SideContext front_, back_;
+  SegmentFn frontFn_ = nullptr, backFn_ = nullptr;
+  GradientVolume gradients_;
+  BrickGrid bricks_;
+  std::uint64_t gradientVersion_ = 0, brickVersion_ = 0, version_ = 0;
+  bool gradientsValid_ = false, bricksValid_ = false;
+  int gradientBuilds_ = 0;
+};
+
+} // namespace voxlab::core

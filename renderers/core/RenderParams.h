@@ -1,0 +1,63 @@
+#pragma once
+// Everything a frame needs to know, as plain structs with defaults in the members. The UI and
+// the mapper fill a copy; no kernel reads a widget or a global mid-render.
+#include <string>
+
+#include "core/Math.h"
+#include "core/TransferTable.h"
+
+namespace voxlab::core {
+
+enum class RenderMode { Slicer, Mip, MinIp, Composite, Isosurface, Levoy };
+enum class Interpolation { Nearest, Trilinear };
+
+const char* modeName(RenderMode mode);                     // "composite"
+bool parseMode(const std::string& name, RenderMode& mode); // accepts the names above
+
+struct Lighting {
+  bool shade = false; // Phong shading for iso, composite and Levoy; ignored elsewhere
+  float ambient = 0.1f, diffuse = 0.7f, specular = 0.2f, specularPower = 10.0f;
+};
+
+// Levoy's gradient-magnitude opacity weighting as the course's triangle widget: the apex sits
+// at (baseIntensity, gradient 0) and the triangle is `radius` wide (in data values) at the
+// largest gradient magnitude of the volume.
+struct LevoyParams {
+  float baseIntensity = 0.5f;
+  float radius = 0.1f;
+  Rgba color{1.0f, 1.0f, 1.0f, 0.5f}; // a is the opacity at the apex, per unit distance
+};
+
+struct IsoParams {
+  float value = 0.5f;
+  float r = 1.0f, g = 0.9f, b = 0.8f;
+  bool refineHit = true; // bisection/secant between the bracketing samples
+};
+
+// One side of the cutting plane (or the whole volume when the plane is off).
+struct SideParams {
+  RenderMode mode = RenderMode::Composite;
+  IsoParams iso;
+  LevoyParams levoy;
+  Lighting lighting;
+  TransferTable transfer; // opacities per unitDistance of world length
+};
+
+struct CutPlane {
+  bool enabled = false;
+  Vec3 point;           // world coordinates
+  Vec3 normal{0, 0, 1}; // the side the normal points to uses `front`
+};
+
+struct RenderParams {
+  SideParams front; // used everywhere when the cutting plane is off
+  SideParams back;
+  CutPlane plane;
+  Interpolation interpolation = Interpolation::Trilinear;
+  double step = 1.0;          // world units between samples
+  double unitDistance = 1.0;  // world length the table opacities refer to
+  float earlyTerminationAlpha = 0.99f; // stop a ray once it is this opaque (not in MIP/MinIP)
+  bool skipEmptySpace = true;
+};
+
+} // namespace voxlab::core

@@ -1,0 +1,36 @@
+#pragma once
+// What a frame computes, decided once from the scene: which derived data (gradient volume,
+// min/max bricks), which per-sample work (shading, plane test), early termination. Printable
+// (`voxlab render --print-plan`) and tested, so "MIP, no shading, so no gradients" is a fact
+// that can be checked.
+#include <string>
+
+#include "core/RenderParams.h"
+
+namespace voxlab::core {
+
+struct SidePlan {
+  RenderMode mode = RenderMode::Composite;
+  bool shading = false;          // Phong evaluated for contributing samples
+  bool gradients = false;        // this side reads the gradient volume
+  bool earlyTermination = false; // the ray may stop once opaque
+  bool emptySpaceSkipping = false;
+};
+
+struct RenderPlan {
+  SidePlan front;
+  SidePlan back;
+  bool cutPlane = false; // rays are split at the plane; otherwise `back` is unused
+  bool gradientVolume = false;
+  bool brickGrid = false;
+  Interpolation interpolation = Interpolation::Trilinear;
+  double step = 1.0;
+
+  std::string describe() const; // one line per decision
+};
+
+// Shading only matters where a surface or a transfer function is lit.
+bool modeCanShade(RenderMode mode);
+RenderPlan makePlan(const RenderParams& params);
+
+} // namespace voxlab::core

@@ -1,0 +1,43 @@
+#include "core/TransferTable.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace voxlab::core {
+
+TransferTable::TransferTable(double lo, double hi, std::vector<Rgba> entries)
+    : lo_(lo), hi_(hi), entries_(std::move(entries)) {
+  if (entries_.empty()) {
+    entries_.push_back(Rgba{});
+  }
+  last_ = static_cast<float>(entries_.size() - 1);
+  scale_ = hi > lo ? static_cast<float>(last_ / (hi - lo)) : 0.0f;
+}
+
+TransferTable TransferTable::correctedForStep(double step, double unitDistance) const {
+  TransferTable t = *this;
+  const double exponent = unitDistance > 0.0 ? step / unitDistance : 1.0;
+  for (Rgba& e : t.entries_) {
+    const double a = std::clamp(static_cast<double>(e.a), 0.0, 1.0);
+    e.a = a >= 1.0 ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - a, exponent));
+  }
+  return t;
+}
+
+float TransferTable::maxOpacity(float vlo, float vhi) const {
+  auto index = [&](float v, bool up) {
+    float x = (v - static_cast<float>(lo_)) * scale_;
+    x = std::clamp(x, 0.0f, last_);
+    return static_cast<std::size_t>(up ? std::ceil(x) : std::floor(x));
+  };
+  if (!(vlo <= vhi)) { // NaN-only brick
+    return entries_.front().a;
+  }
+  float m = 0.0f;
+  for (std::size_t i = index(vlo, false), e = index(vhi, true); i <= e; ++i) {
+    m = std::max(m, entries_[i].a);
+  }
+  return m;
+}
+
+} // namespace voxlab::core
