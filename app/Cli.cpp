@@ -10,6 +10,7 @@
 #include <vtkTimerLog.h>
 #include <vtkVolumeProperty.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -49,6 +50,25 @@ struct ArgReader {
   }
 };
 
+bool parseNumbers(const std::string& s, std::vector<double>& out) {
+  out.clear();
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const auto comma = s.find(',', start);
+    const std::string part = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    try {
+      std::size_t used = 0;
+      out.push_back(std::stod(part, &used));
+      if (used != part.size()) return false;
+    } catch (...) {
+      return false;
+    }
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return true;
+}
+
 bool parseSize(const std::string& s, int& w, int& h) {
   const auto x = s.find_first_of("xX");
   if (x == std::string::npos) {
@@ -73,12 +93,19 @@ int fail(const std::string& message) {
 std::string usageText() {
   return "usage:\n"
          "  voxlab [FILE|FOLDER]                  open the viewer (default: the head CT)\n"
-         "      [--left MAPPER] [--right MAPPER] [--single] [--preset NAME]\n"
+         "      [--left MAPPER] [--right MAPPER] [--left-mode MODE] [--right-mode MODE]\n"
+         "      [--single] [--preset NAME]\n"
          "      [--screenshot OUT.png]           render once, save the window, quit\n"
          "  voxlab info FILE|FOLDER               print dimensions, spacing, range\n"
          "  voxlab render [--input FILE] --mapper NAME [--right NAME] [--preset NAME]\n"
          "      [--size WxH] [--azimuth DEG] [--elevation DEG] [--zoom F]\n"
          "      [--frames N] [--series K] --out FILE.png\n"
+         "      [--mode MODE] [--right-mode MODE] [--iso V] [--shade|--no-shade]\n"
+         "      [--interpolation nearest|linear] [--step S] [--no-interactive]\n"
+         "      [--cut-plane NX,NY,NZ[,OFFSET]] [--back-mode MODE] [--print-plan]\n"
+         "MODE: slicer, mip, minip, composite, iso, levoy (all for --mapper voxlab; VTK's\n"
+         "mappers take mip, minip and composite). The cut plane passes through the volume\n"
+         "centre, moved OFFSET world units along its normal; the normal's side keeps --mode.\n"
          "FILE may also be generated:FIELD[:N] with FIELD one of marschner-lobb, ramp, sphere.\n"
          "mappers: " + mapperIdList() + "\n" +
          "presets: " + presetIdList() + "\n";
@@ -99,11 +126,22 @@ int runInfoCommand(const std::vector<std::string>& args) {
 }
 
 int runRenderCommand(const std::vector<std::string>& args) {
-  std::string input, preset, out;
+  std::string input, preset, out, interpolation;
   OffscreenRequest req;
   req.leftMapper.clear();
   LoadOptions options;
+  bool printPlan = false, rightModeGiven = false;
+  int shadeOverride = -1; // -1: as the preset says
+  std::vector<double> cutPlane;
+  Technique& left = req.technique[0];
+  Technique& right = req.technique[1];
   ArgReader a{args, 0, {}};
+  auto mode = [&](const std::string& flag, core::RenderMode& m) {
+    auto v = a.value(flag);
+    if (v && !core::parseMode(*v, m)) {
+      a.error = flag + " must be one of slicer, mip, minip, composite, iso, levoy; got '" + *v + "'";
+    }
+  };
   for (; !a.done(); ++a.i) {
     const std::string& f = args[a.i];
     std::optional<std::string> v;
@@ -123,7 +161,26 @@ int runRenderCommand(const std::vector<std::string>& args) {
     } else if (f == "--frames" && a.number(f, n)) req.timedFrames = static_cast<int>(n);
     else if (f == "--series" && a.number(f, n)) options.dicomSeries = static_cast<int>(n);
     else if (f == "--no-labels") req.labels = false;
-    else if (a.error.empty()) return fail("unknown option '" + f + "'\n" + usageText());
+    else if (f == "--mode") mode(f, left.mode);
+    else if (f == "--right-mode") { mode(f, right.mode); rightModeGiven = true; }
+    else if (f == "--back-mode") mode(f, left.backMode);
+    else if (f == "--iso" && a.number(f, n)) left.isoValue = static_cast<float>(n);
+    else if (f == "--step" && a.number(f, n)) {
+      if (n <= 0) return fail("--step must be positive");
+      left.sampleDistance = n;
+    } else if (f == "--shade") shadeOverride = 1;
+    else if (f == "--no-shade") shadeOverride = 0;
+    else if (f == "--no-interactive") left.interactiveAdjust = false;
+    else if (f == "--print-plan") printPlan = true;
+    else if (f == "--interpolation" && (v = a.value(f))) {
+      if (*v != "nearest" && *v != "linear") return fail("--interpolation must be nearest or linear");
+      interpolation = *v;
+    } else if (f == "--cut-plane" && (v = a.value(f))) {
+      if (!parseNumbers(*v, cutPlane) || (cutPlane.size() != 3 && cutPlane.size() != 4) ||
+          (cutPlane[0] == 0 && cutPlane[1] == 0 && cutPlane[2] == 0)) {
+        return fail("--cut-plane needs NX,NY,NZ[,OFFSET] with a non-zero normal, got '" + *v + "'");
+      }
+    } else if (a.error.empty()) return fail("unknown option '" + f + "'\n" + usageText());
     if (!a.error.empty()) return fail(a.error);
   }
   if (req.leftMapper.empty()) return fail("--mapper is required (one of " + mapperIdList() + ")");
@@ -150,6 +207,22 @@ int runRenderCommand(const std::vector<std::string>& args) {
                                             : *findPreset(preset);
   vtkNew<vtkVolumeProperty> property;
   applyPreset(tf, vol.info.range[0], vol.info.range[1], property);
+  if (shadeOverride >= 0) property->SetShade(shadeOverride);
+  if (interpolation == "nearest") property->SetInterpolationTypeToNearest();
+  if (interpolation == "linear") property->SetInterpolationTypeToLinear();
+  if (!cutPlane.empty()) {
+    const double len = std::sqrt(cutPlane[0] * cutPlane[0] + cutPlane[1] * cutPlane[1] + cutPlane[2] * cutPlane[2]);
+    const double offset = cutPlane.size() == 4 ? cutPlane[3] : 0.0;
+    left.cutPlane = true;
+    for (int i = 0; i < 3; ++i) {
+      const double centre = vol.info.origin[i] + 0.5 * (vol.info.dims[i] - 1) * vol.info.spacing[i];
+      left.planeNormal[i] = cutPlane[static_cast<std::size_t>(i)] / len;
+      left.planePoint[i] = centre + offset * left.planeNormal[i];
+    }
+  }
+  const core::RenderMode rightMode = right.mode;
+  right = left; // the same technique on both sides unless --right-mode says otherwise
+  if (rightModeGiven) right.mode = rightMode;
   OffscreenResult r = renderOffscreen(vol, property, req);
   if (!r.ok) return fail(r.error);
   std::string error;
@@ -158,9 +231,14 @@ int runRenderCommand(const std::vector<std::string>& args) {
               vol.info.dims[1], vol.info.dims[2], vol.info.scalarType.c_str(), tf.id.c_str(), loadMs);
   const std::string* names[2] = {&req.leftMapper, &req.rightMapper};
   for (int s = 0; s < (req.rightMapper.empty() ? 1 : 2); ++s) {
-    std::printf("mapper %s: frame %.1f ms (median of %d after a first frame of %.1f ms) at %dx%d\n",
-                names[s]->c_str(), r.medianFrameMs[s], req.timedFrames, r.firstFrameMs[s],
-                req.rightMapper.empty() ? req.width : req.width / 2, req.height);
+    std::printf("mapper %s (%s): frame %.1f ms (median of %d after a first frame of %.1f ms) at %dx%d\n",
+                names[s]->c_str(), core::modeName(req.technique[s].mode), r.medianFrameMs[s],
+                req.timedFrames, r.firstFrameMs[s], req.rightMapper.empty() ? req.width : req.width / 2,
+                req.height);
+    if (printPlan) {
+      std::printf("plan (%s):\n%s", names[s]->c_str(),
+                  r.plan[s].empty() ? "  (VTK's mapper: no VoxLab render plan)\n" : r.plan[s].c_str());
+    }
   }
   std::printf("wrote %s\n", out.c_str());
   return 0;

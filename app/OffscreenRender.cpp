@@ -43,6 +43,8 @@ OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* p
                                                   : request.leftMapper) + "'";
     return result;
   }
+  scene.setTechnique(Side::Left, request.technique[0]);
+  scene.setTechnique(Side::Right, request.technique[1]);
   scene.setLayout(twoSides ? ViewLayout::SideBySide : ViewLayout::Single);
   scene.setShowLabels(request.labels && twoSides);
   scene.setProperty(property);
@@ -73,6 +75,9 @@ OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* p
       std::sort(t.begin(), t.end());
       result.medianFrameMs[s] = t[t.size() / 2];
     }
+  }
+  for (int s = 0; s < sides; ++s) {
+    result.plan[s] = scene.planDescription(static_cast<Side>(s));
   }
   result.image = captureWindow(window);
   result.ok = true;

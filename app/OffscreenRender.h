@@ -28,6 +28,7 @@ struct OffscreenRequest {
   vtkCamera* camera = nullptr; // when set, copied instead of reset + move
   int timedFrames = 3;         // frames after the first, timed for the median
   bool labels = true;
+  Technique technique[2]; // left, right
 };
 
 struct OffscreenResult {
@@ -36,6 +37,7 @@ struct OffscreenResult {
   double firstFrameMs[2] = {0, 0};  // includes uploading the volume / building caches
   double medianFrameMs[2] = {0, 0}; // of the timed frames
   RgbImage image;
+  std::string plan[2]; // render plans of our mapper's sides, empty for VTK's mappers
 };
 
 OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* property,

@@ -3,3 +3,8 @@ add_executable(voxlab_bench_foundation foundation_bench.cpp)
 target_link_libraries(voxlab_bench_foundation PRIVATE voxlab_app voxlab_warnings)
 vtk_module_autoinit(TARGETS voxlab_bench_foundation MODULES ${VTK_LIBRARIES})
 set_target_properties(voxlab_bench_foundation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+add_executable(voxlab_bench_modes mode_bench.cpp)
+target_link_libraries(voxlab_bench_modes PRIVATE voxlab_app voxlab_warnings)
+vtk_module_autoinit(TARGETS voxlab_bench_modes MODULES ${VTK_LIBRARIES})
+set_target_properties(voxlab_bench_modes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

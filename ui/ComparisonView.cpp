@@ -34,6 +34,8 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
     row->addWidget(new QLabel(side == Side::Left ? tr("Left:") : tr("Right:"), w));
     combo_[i] = makeMapperCombo(side);
     row->addWidget(combo_[i]);
+    mode_[i] = makeModeCombo(side);
+    row->addWidget(mode_[i]);
     time_[i] = new QLabel(tr("—"), w);
     time_[i]->setObjectName(side == Side::Left ? "leftFrameTime" : "rightFrameTime");
     time_[i]->setMinimumWidth(110);
@@ -72,6 +74,47 @@ QComboBox* ComparisonView::makeMapperCombo(Side side) {
   return combo;
 }
 
+QComboBox* ComparisonView::makeModeCombo(Side side) {
+  auto* combo = new QComboBox(this);
+  combo->setObjectName(side == Side::Left ? "leftMode" : "rightMode");
+  for (core::RenderMode m : {core::RenderMode::Composite, core::RenderMode::Mip, core::RenderMode::MinIp,
+                             core::RenderMode::Isosurface, core::RenderMode::Levoy, core::RenderMode::Slicer}) {
+    combo->addItem(QString::fromLatin1(core::modeName(m)), static_cast<int>(m));
+  }
+  connect(combo, &QComboBox::currentIndexChanged, this, [this, combo, side](int) {
+    setMode(side, static_cast<core::RenderMode>(combo->currentData().toInt()));
+  });
+  return combo;
+}
+
+void ComparisonView::setMode(Side side, core::RenderMode mode) {
+  Technique t = scene_->technique(side);
+  if (t.mode != mode) {
+    t.mode = mode;
+    scene_->setTechnique(side, t);
+  }
+  QComboBox* combo = mode_[static_cast<int>(side)];
+  const int index = combo->findData(static_cast<int>(mode));
+  if (combo->currentIndex() != index) {
+    combo->setCurrentIndex(index);
+  }
+  updateModeHint(side);
+  render();
+}
+
+void ComparisonView::updateModeHint(Side side) {
+  // VTK's mappers have no slicer, iso (CPU) or Levoy mode: say so instead of failing quietly.
+  const int i = static_cast<int>(side);
+  const bool ours = scene_->mapperId(side) == "voxlab";
+  const core::RenderMode m = scene_->technique(side).mode;
+  const bool vtkHasIt = m == core::RenderMode::Composite || m == core::RenderMode::Mip ||
+                        m == core::RenderMode::MinIp;
+  mode_[i]->setToolTip(ours || vtkHasIt ? tr("Rendering mode")
+                                        : tr("VTK's mappers have no %1 mode: this side renders composite")
+                                              .arg(QString::fromLatin1(core::modeName(m))));
+  mode_[i]->setStyleSheet(ours || vtkHasIt ? QString() : QString("color: #c08000"));
+}
+
 void ComparisonView::setMapper(Side side, const std::string& id) {
   if (!scene_->setMapper(side, id)) {
     return;
@@ -82,6 +125,7 @@ void ComparisonView::setMapper(Side side, const std::string& id) {
     combo->setCurrentIndex(index); // re-enters setMapper, which is then a no-op
   }
   time_[static_cast<int>(side)]->setText(tr("—"));
+  updateModeHint(side);
   emit mapperChanged(side, QString::fromStdString(id));
   render();
 }

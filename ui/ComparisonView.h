@@ -28,6 +28,7 @@ public:
   VtkViewport* viewport() const { return viewport_; }
 
   void setMapper(Side side, const std::string& id);
+  void setMode(Side side, core::RenderMode mode);
   void setLayout(ViewLayout layout);
   ViewLayout layout() const { return scene_->layout(); }
 
@@ -48,11 +49,14 @@ private:
   void onVolumeChanged();
   void updateTimes();
   QComboBox* makeMapperCombo(Side side);
+  QComboBox* makeModeCombo(Side side);
+  void updateModeHint(Side side);
 
   Document* document_;
   VtkViewport* viewport_;
   std::unique_ptr<ComparisonScene> scene_;
   QComboBox* combo_[2];
+  QComboBox* mode_[2];
   QLabel* time_[2];
   QWidget* rightHeader_;
 };

@@ -144,6 +144,15 @@ void MainWindow::buildMenus() {
   viewMenu->addSeparator();
   viewMenu->addAction(info_->toggleViewAction());
   connect(view_, &ComparisonView::mapperChanged, this, [this] { saveSettings(); });
+  QAction* shading = viewMenu->addAction(tr("&Shading"), QKeySequence(tr("S")), this, [this](bool on) {
+    document_->property()->SetShade(on ? 1 : 0);
+    emit document_->propertyChanged();
+  });
+  shading->setCheckable(true);
+  shading->setObjectName("actionShading");
+  connect(document_, &Document::propertyChanged, shading, [this, shading] {
+    shading->setChecked(document_->property()->GetShade() != 0);
+  });
 
   presetMenu_ = menuBar()->addMenu(tr("&Presets"));
   presetGroup_ = new QActionGroup(this);
@@ -405,6 +414,13 @@ void MainWindow::restoreSettings() {
                                                        : options_.rightMapper;
   view_->setMapper(Side::Left, left.toStdString());
   view_->setMapper(Side::Right, right.toStdString());
+  for (Side side : {Side::Left, Side::Right}) {
+    const QString key = side == Side::Left ? "view/leftMode" : "view/rightMode";
+    const QString given = side == Side::Left ? options_.leftMode : options_.rightMode;
+    core::RenderMode mode = core::RenderMode::Composite;
+    core::parseMode((given.isEmpty() ? s.value(key, "composite").toString() : given).toStdString(), mode);
+    view_->setMode(side, mode);
+  }
   const bool single = options_.single || s.value("view/layout").toString() == "single";
   view_->setLayout(single ? ViewLayout::Single : ViewLayout::SideBySide);
   for (QAction* a : findChildren<QAction*>()) {
@@ -425,6 +441,8 @@ void MainWindow::saveSettings() {
   s.setValue("view/leftMapper", QString::fromStdString(view_->scene().mapperId(Side::Left)));
   s.setValue("view/rightMapper", QString::fromStdString(view_->scene().mapperId(Side::Right)));
   s.setValue("view/layout", view_->layout() == ViewLayout::Single ? "single" : "side-by-side");
+  s.setValue("view/leftMode", core::modeName(view_->scene().technique(Side::Left).mode));
+  s.setValue("view/rightMode", core::modeName(view_->scene().technique(Side::Right).mode));
 }
 
 void MainWindow::finishScreenshotMode() {

@@ -22,6 +22,8 @@ class InfoDock;
 struct WindowOptions {
   QString leftMapper;   // empty: as last time
   QString rightMapper;  // empty: as last time
+  QString leftMode;     // slicer, mip, minip, composite, iso, levoy; empty: as last time
+  QString rightMode;
   bool single = false;  // one view instead of two
   QString preset;       // empty: the preset suited to the data
   QString screenshot;   // render once, save the window here, quit

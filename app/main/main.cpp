@@ -54,6 +54,8 @@ int runViewer(int argc, char** argv, const std::vector<std::string>& args) {
     if (a == "--left") options.leftMapper = next();
     else if (a == "--right") options.rightMapper = next();
     else if (a == "--preset") options.preset = next();
+    else if (a == "--left-mode") options.leftMode = next();
+    else if (a == "--right-mode") options.rightMode = next();
     else if (a == "--screenshot") options.screenshot = next();
     else if (a == "--single") options.single = true;
     else if (a.rfind("--", 0) == 0) {

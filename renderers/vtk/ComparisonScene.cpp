@@ -1,6 +1,7 @@
 #include "vtk/ComparisonScene.h"
 
 #include "vtk/MapperCatalog.h"
+#include "vtk/RayCastMapper.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -106,6 +107,7 @@ bool ComparisonScene::setMapper(Side which, const std::string& mapperId) {
   if (auto* old = side.volume->GetMapper()) {
     old->ReleaseGraphicsResources(window_);
   }
+  applyTechnique(mapper, side.technique);
   side.volume->SetMapper(mapper);
   side.mapperId = mapperId;
   side.label->SetInput(entry->label.c_str());
@@ -114,6 +116,19 @@ bool ComparisonScene::setMapper(Side which, const std::string& mapperId) {
 
 vtkVolumeMapper* ComparisonScene::mapper(Side side) const {
   return vtkVolumeMapper::SafeDownCast(sides_[index(side)].volume->GetMapper());
+}
+
+void ComparisonScene::setTechnique(Side which, const Technique& technique) {
+  SideState& side = sides_[index(which)];
+  side.technique = technique;
+  if (auto* m = mapper(which)) {
+    applyTechnique(m, technique);
+  }
+}
+
+std::string ComparisonScene::planDescription(Side side) const {
+  auto* ours = RayCastMapper::SafeDownCast(mapper(side));
+  return ours ? ours->GetPlanDescription() : std::string();
 }
 
 void ComparisonScene::setLayout(ViewLayout layout) {

@@ -5,6 +5,8 @@
 #include <array>
 #include <string>
 
+#include "vtk/Technique.h"
+
 #include <vtkSmartPointer.h>
 
 class vtkCamera;
@@ -42,6 +44,12 @@ public:
   const std::string& mapperId(Side side) const { return sides_[index(side)].mapperId; }
   vtkVolumeMapper* mapper(Side side) const;
 
+  // Mode and its parameters for one side; kept across mapper changes.
+  void setTechnique(Side side, const Technique& technique);
+  const Technique& technique(Side side) const { return sides_[index(side)].technique; }
+  // The render plan of the side's last frame when it runs our mapper, else empty.
+  std::string planDescription(Side side) const;
+
   void setLayout(ViewLayout layout);
   ViewLayout layout() const { return layout_; }
 
@@ -64,6 +72,7 @@ private:
     vtkSmartPointer<vtkVolume> volume;
     vtkSmartPointer<vtkTextActor> label;
     std::string mapperId;
+    Technique technique;
     double startSeconds = 0.0;
     double lastFrameMs = 0.0;
   };

@@ -4,10 +4,15 @@
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkSmartVolumeMapper.h>
 
+#include "vtk/RayCastMapper.h"
+
 namespace voxlab {
 
 const std::vector<MapperEntry>& mapperCatalog() {
   static const std::vector<MapperEntry> catalog = {
+      {"voxlab", "VoxLab CPU ray caster",
+       "voxlab::RayCastMapper (our CPU ray caster: every course mode, planned per scene)",
+       [] { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<RayCastMapper>::New()); }},
       {"gpu", "VTK GPU ray cast", "vtkGPUVolumeRayCastMapper (OpenGL; llvmpipe without a GPU)",
        [] { return vtkSmartPointer<vtkVolumeMapper>(vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New()); }},
       {"fixedpoint", "VTK fixed-point CPU",

@@ -1,0 +1,62 @@
+#pragma once
+// VoxLab's CPU ray-casting mapper, in VTK's conventions: input through the pipeline, colour,
+// opacity, shading and interpolation from vtkVolumeProperty, the camera from the renderer. It
+// turns VTK state into one core::RenderParams per frame, runs core::RayCaster over image tiles
+// on all cores with vtkSMPTools, and shows the image with vtkRayCastImageDisplayHelper at the
+// depth of the volume's nearest point, so it composes with other props.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <vtkVolumeMapper.h>
+
+#include "vtk/Technique.h"
+
+class vtkRayCastImageDisplayHelper;
+
+namespace voxlab {
+namespace core {
+class RayCaster;
+}
+
+class RayCastMapper : public vtkVolumeMapper {
+public:
+  static RayCastMapper* New();
+  vtkTypeMacro(RayCastMapper, vtkVolumeMapper)
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void SetTechnique(const Technique& technique);
+  const Technique& GetTechnique() const { return TechniqueSettings; }
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  // The plan of the last frame ("MIP, no shading, so no gradients").
+  std::string GetPlanDescription() const { return PlanDescription; }
+  double GetLastRenderMs() const { return LastRenderMs; }
+  bool GetLastFrameInteractive() const { return LastInteractive; }
+
+  // The parameters the next frame would use, for tests and the CLI.
+  core::RenderParams BuildParams(vtkVolume* vol, bool interactive) const;
+
+protected:
+  RayCastMapper();
+  ~RayCastMapper() override;
+
+private:
+  RayCastMapper(const RayCastMapper&) = delete;
+  void operator=(const RayCastMapper&) = delete;
+  bool BindInput(); // false (with an error) for an input we cannot render
+
+  Technique TechniqueSettings;
+  std::unique_ptr<core::RayCaster> Caster;
+  vtkRayCastImageDisplayHelper* Display = nullptr;
+  std::vector<unsigned char> Image;
+  std::vector<float> Converted; // float copy of inputs of other scalar types
+  vtkMTimeType ConvertedTime = 0;
+  std::string PlanDescription;
+  double LastRenderMs = 0.0;
+  bool LastInteractive = false;
+};
+
+} // namespace voxlab
