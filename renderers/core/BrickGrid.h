@@ -11,7 +11,7 @@ namespace voxlab::core {
 
 class BrickGrid {
 public:
-  static constexpr int kBrick = 8; // cells per brick edge (4 measured slower: more brick exits)
+  static constexpr int kBrick = 8; // cells per brick edge (4 measured slower here: more spans and brick steps)
 
   template <typename T> void build(const VolumeView<T>& v);
 

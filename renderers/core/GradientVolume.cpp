@@ -1,6 +1,7 @@
 #include "core/GradientVolume.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 
@@ -40,7 +41,7 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v) {
         g.z = difference(z, nz_, [&](int l) { return static_cast<float>(v.at(x, y, l)); });
         const float wx = g.x * sx, wy = g.y * sy, wz = g.z * sz;
         const float m = wx * wx + wy * wy + wz * wz;
-        if (m > maxSq) { // NaN never compares greater, so it cannot poison the maximum
+        if (m > maxSq && m <= FLT_MAX) { // skips NaN and Inf (next to non-finite voxels)
           maxSq = m;
         }
       }

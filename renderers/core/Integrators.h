@@ -121,6 +121,78 @@ inline std::size_t brickAt(const BrickGrid& b, Vec3 p) {
                  BrickGrid::brickOf(p.z, b.bz()));
 }
 
+// Visits the bricks a ray crosses within [t0, t1] in order (3D DDA over the brick grid):
+// visit(brick, ta, tb) for consecutive intervals that partition [t0, t1]; stops when visit
+// returns false.
+template <class F> void walkBricks(const BrickGrid& g, const Ray& ray, double t0, double t1, F&& visit) {
+  const int nb[3] = {g.bx(), g.by(), g.bz()};
+  const Vec3 p = ray.at(t0);
+  int b[3], step[3];
+  double tMax[3], tDelta[3];
+  for (int a = 0; a < 3; ++a) {
+    b[a] = BrickGrid::brickOf(p[a], nb[a]);
+    const double d = ray.direction[a];
+    if (d > 0.0) {
+      step[a] = 1;
+      tMax[a] = t0 + ((b[a] + 1) * BrickGrid::kBrick - p[a]) / d;
+      tDelta[a] = BrickGrid::kBrick / d;
+    } else if (d < 0.0) {
+      step[a] = -1;
+      tMax[a] = t0 + (b[a] * BrickGrid::kBrick - p[a]) / d;
+      tDelta[a] = -BrickGrid::kBrick / d;
+    } else {
+      step[a] = 0;
+      tMax[a] = tDelta[a] = INFINITY;
+    }
+  }
+  double t = t0;
+  while (t < t1) {
+    const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
+    const double tb = std::min(std::max(tMax[a], t), t1);
+    if (!visit(g.index(b[0], b[1], b[2]), t, tb)) return;
+    t = tb;
+    b[a] += step[a];
+    tMax[a] += tDelta[a];
+    if (b[a] < 0 || b[a] >= nb[a]) { // rounding at the box face: stay in the last brick
+      b[a] -= step[a];
+      tMax[a] = INFINITY;
+      if (!(tMax[0] < INFINITY || tMax[1] < INFINITY || tMax[2] < INFINITY)) {
+        if (t < t1) visit(g.index(b[0], b[1], b[2]), t, t1);
+        return;
+      }
+    }
+  }
+}
+
+// Midpoint-rule sample positions over [t0, t1]: sample k < n stands for the full step
+// [t0 + k dt, t0 + (k+1) dt]; when a remainder is left, sample n sits in its middle.
+struct MidpointGrid {
+  double t0, dt, rest;
+  long long n;
+  bool tail;
+  MidpointGrid(double a, double b, double step)
+      : t0(a), dt(step), rest(0), n(0), tail(false) {
+    const double q = std::floor((b - a) / step);
+    n = q > 0 ? static_cast<long long>(q) : 0;
+    rest = (b - a) - static_cast<double>(n) * step;
+    tail = rest > 1e-9 * step;
+  }
+  long long count() const { return tail ? n + 1 : n; }
+  double at(long long k) const {
+    return k < n ? t0 + (static_cast<double>(k) + 0.5) * dt : t0 + static_cast<double>(n) * dt + 0.5 * rest;
+  }
+  long long firstAtOrAfter(double t) const { // smallest k with at(k) >= t
+    long long k = static_cast<long long>(std::ceil((t - t0) / dt - 0.5));
+    k = std::clamp(k, 0LL, count());
+    while (k > 0 && at(k - 1) >= t) --k;
+    while (k < count() && at(k) < t) ++k;
+    return k;
+  }
+};
+
+template <class S> struct HasValueBeyond : std::false_type {};
+template <typename T> struct HasValueBeyond<BrickedSampler<T>> : std::true_type {};
+
 // Number of whole steps in [t0, t1] (at least 0).
 inline long long stepsIn(double t0, double t1, double dt) {
   const double n = std::floor((t1 - t0) / dt);
@@ -136,37 +208,37 @@ void compositeSegment(const void* sp, const FrameContext& f, const SideContext& 
                       double t0, double t1, Accum& acc) {
   const S& s = *static_cast<const S*>(sp);
   const SideParams& side = *sc.params;
-  const double dt = f.step;
-  const long long n = detail::stepsIn(t0, t1, dt);
-  const double rest = (t1 - t0) - static_cast<double>(n) * dt;
-  for (long long k = 0; k <= n; ++k) {
-    const bool last = k == n;
-    if (last && !(rest > 1e-9 * dt)) break;
-    const double t = last ? t0 + static_cast<double>(n) * dt + 0.5 * rest
-                          : t0 + (static_cast<double>(k) + 0.5) * dt;
-    const Vec3 p = ray.at(t);
-    const Cell cell = s.locate(p.x, p.y, p.z);
-    if (sc.skip && !sc.visible[detail::brickOfCell(*f.bricks, cell)]) {
-      const double exit = detail::brickExit(ray, p, *f.bricks, t, detail::inverse(ray.direction));
-      const double next = std::ceil((exit - t0) / dt - 0.5); // first midpoint past the exit
-      k = std::max(k, static_cast<long long>(next) - 1);
-      continue;
+  const detail::MidpointGrid grid(t0, t1, f.step);
+  const double restExponent = grid.rest / f.unitDistance;
+  auto march = [&](long long kb, long long ke) __attribute__((always_inline)) {
+    for (long long k = kb; k < ke; ++k) {
+      const Vec3 p = ray.at(grid.at(k));
+      const Cell cell = s.locate(p.x, p.y, p.z);
+      const float v = s.value(cell);
+      if constexpr (S::kMayBeNaN) {
+        if (std::isnan(v)) continue; // NaN voxels are transparent
+      }
+      const Rgba& e = sc.stepTable.lookup(v);
+      float alpha = e.a;
+      if (k == grid.n) { // the shorter last interval
+        alpha = static_cast<float>(1.0 - std::pow(1.0 - std::min(1.0f, side.transfer.lookup(v).a), restExponent));
+      }
+      if (alpha <= 0.0f) continue; // shading only for samples that contribute
+      const Rgb c = detail::shaded<S, Shade>(s, f, sc, ray, cell, Rgb{e.r, e.g, e.b});
+      acc.under(c.r * alpha, c.g * alpha, c.b * alpha, alpha);
+      if (acc.a >= f.earlyTerminationAlpha) return false;
     }
-    const float v = s.value(cell);
-    if constexpr (S::kMayBeNaN) {
-      if (std::isnan(v)) continue; // NaN voxels are transparent
-    }
-    const Rgba& e = sc.stepTable.lookup(v);
-    float alpha = e.a;
-    if (last) {
-      const Rgba& u = side.transfer.lookup(v);
-      alpha = static_cast<float>(1.0 - std::pow(1.0 - std::min(1.0f, u.a), rest / f.unitDistance));
-    }
-    if (alpha <= 0.0f) continue; // shading only for samples that contribute
-    const Rgb c = detail::shaded<S, Shade>(s, f, sc, ray, cell, Rgb{e.r, e.g, e.b});
-    acc.under(c.r * alpha, c.g * alpha, c.b * alpha, alpha);
-    if (acc.a >= f.earlyTerminationAlpha) break;
+    return true;
+  };
+  if (!sc.skip) {
+    march(0, grid.count());
+    return;
   }
+  // Invisible bricks (zero opacity over their whole value range) are stepped over; the samples
+  // taken are the same as without skipping, so is the image.
+  detail::walkBricks(*f.bricks, ray, t0, t1, [&](std::size_t b, double ta, double tb) {
+    return !sc.visible[b] || march(grid.firstAtOrAfter(ta), grid.firstAtOrAfter(tb));
+  });
 }
 
 // Levoy's gradient-magnitude weighted opacity, composited front to back like compositeSegment.
@@ -176,35 +248,35 @@ void levoySegment(const void* sp, const FrameContext& f, const SideContext& sc, 
   const S& s = *static_cast<const S*>(sp);
   const SideParams& side = *sc.params;
   const LevoyParams& lp = side.levoy;
-  const double dt = f.step;
-  const long long n = detail::stepsIn(t0, t1, dt);
-  const double rest = (t1 - t0) - static_cast<double>(n) * dt;
+  const detail::MidpointGrid grid(t0, t1, f.step);
+  const double restExponent = grid.rest / f.unitDistance;
   const float lutScale = static_cast<float>(SideContext::kLevoyLut - 1);
-  for (long long k = 0; k <= n; ++k) {
-    const bool last = k == n;
-    if (last && !(rest > 1e-9 * dt)) break;
-    const double t = last ? t0 + static_cast<double>(n) * dt + 0.5 * rest
-                          : t0 + (static_cast<double>(k) + 0.5) * dt;
-    const Vec3 p = ray.at(t);
-    const Cell cell = s.locate(p.x, p.y, p.z);
-    if (sc.skip && !sc.visible[detail::brickOfCell(*f.bricks, cell)]) {
-      const double exit = detail::brickExit(ray, p, *f.bricks, t, detail::inverse(ray.direction));
-      k = std::max(k, static_cast<long long>(std::ceil((exit - t0) / dt - 0.5)) - 1);
-      continue;
+  auto march = [&](long long kb, long long ke) __attribute__((always_inline)) {
+    for (long long k = kb; k < ke; ++k) {
+      const Vec3 p = ray.at(grid.at(k));
+      const Cell cell = s.locate(p.x, p.y, p.z);
+      const float v = s.value(cell);
+      if constexpr (S::kMayBeNaN) {
+        if (std::isnan(v)) continue;
+      }
+      const float unitAlpha = levoyOpacity(lp, v, detail::worldGradient(s, f, cell), sc.maxGradient);
+      if (unitAlpha <= 0.0f) continue;
+      const float alpha =
+          k == grid.n ? static_cast<float>(1.0 - std::pow(1.0 - std::min(1.0f, unitAlpha), restExponent))
+                      : sc.levoyStepAlpha[static_cast<std::size_t>(std::min(1.0f, unitAlpha) * lutScale + 0.5f)];
+      const Rgb c = detail::shaded<S, Shade>(s, f, sc, ray, cell, Rgb{lp.color.r, lp.color.g, lp.color.b});
+      acc.under(c.r * alpha, c.g * alpha, c.b * alpha, alpha);
+      if (acc.a >= f.earlyTerminationAlpha) return false;
     }
-    const float v = s.value(cell);
-    if constexpr (S::kMayBeNaN) {
-      if (std::isnan(v)) continue;
-    }
-    const float unitAlpha = levoyOpacity(lp, v, detail::worldGradient(s, f, cell), sc.maxGradient);
-    if (unitAlpha <= 0.0f) continue;
-    const float alpha =
-        last ? static_cast<float>(1.0 - std::pow(1.0 - std::min(1.0f, unitAlpha), rest / f.unitDistance))
-             : sc.levoyStepAlpha[static_cast<std::size_t>(std::min(1.0f, unitAlpha) * lutScale + 0.5f)];
-    const Rgb c = detail::shaded<S, Shade>(s, f, sc, ray, cell, Rgb{lp.color.r, lp.color.g, lp.color.b});
-    acc.under(c.r * alpha, c.g * alpha, c.b * alpha, alpha);
-    if (acc.a >= f.earlyTerminationAlpha) break;
+    return true;
+  };
+  if (!sc.skip) {
+    march(0, grid.count());
+    return;
   }
+  detail::walkBricks(*f.bricks, ray, t0, t1, [&](std::size_t b, double ta, double tb) {
+    return !sc.visible[b] || march(grid.firstAtOrAfter(ta), grid.firstAtOrAfter(tb));
+  });
 }
 
 // Maximum (Max = true) or minimum intensity projection: samples at t0 + k dt and at t1, the
@@ -226,7 +298,13 @@ void projectionSegment(const void* sp, const FrameContext& f, const SideContext&
     const double kd = static_cast<double>(k);
     const Vec3 p = k <= n ? Vec3{base.x + kd * stride.x, base.y + kd * stride.y, base.z + kd * stride.z}
                           : ray.at(t1);
-    const float v = s(p.x, p.y, p.z);
+    float v;
+    if constexpr (detail::HasValueBeyond<S>::value) {
+      const Cell c = s.locate(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
+      if (!s.template valueBeyond<Max>(c, best, v)) return;
+    } else {
+      v = s(p.x, p.y, p.z);
+    }
     if (Max ? v > best : v < best) { // NaN never wins
       best = v;
       any = true;
@@ -239,24 +317,21 @@ void projectionSegment(const void* sp, const FrameContext& f, const SideContext&
   constexpr int kMaxSpans = 512;
   Span spans[kMaxSpans];
   int count = 0;
+  bool overflow = false;
   if (sc.skip) {
     const BrickGrid& g = *f.bricks;
-    const Vec3 inv = detail::inverse(ray.direction);
-    double t = t0;
-    const double nudge = 1e-6 * BrickGrid::kBrick; // step off a brick face before locating
-    for (int guard = 0; t < t1 && count < kMaxSpans && guard < 4 * kMaxSpans; ++guard) {
-      const Vec3 p = ray.at(std::min(t1, t + nudge));
-      const std::size_t b = detail::brickAt(g, p);
-      double exit = std::min(t1, detail::brickExit(ray, p, g, t + nudge, inv));
-      if (!(exit > t)) exit = std::min(t1, t + nudge);
-      // One sample of overlap on each side absorbs rounding at the faces.
-      const long long k0 = std::max(0LL, static_cast<long long>(std::floor((t - t0) / dt)) - 1);
-      long long k1 = std::min(n, static_cast<long long>(std::ceil((exit - t0) / dt)) + 1);
-      if (exit >= t1) k1 = kLast;
+    detail::walkBricks(g, ray, t0, t1, [&](std::size_t b, double ta, double tb) {
+      if (count == kMaxSpans) {
+        overflow = true;
+        return false;
+      }
+      // Samples at t0 + k dt within [ta, tb], one extra on each side to absorb rounding.
+      const long long k0 = std::max(0LL, static_cast<long long>(std::floor((ta - t0) / dt)) - 1);
+      const long long k1 = tb >= t1 ? kLast : std::min(kLast, static_cast<long long>(std::ceil((tb - t0) / dt)) + 1);
       spans[count++] = {Max ? g.maximum(b) : g.minimum(b), k0, k1};
-      t = exit;
-    }
-    if (t < t1) count = 0; // too many bricks on this ray: fall back to the plain walk
+      return true;
+    });
+    if (overflow) count = 0; // too many bricks on this ray: fall back to the plain walk
   }
   if (count == 0) {
     for (long long k = 0; k <= kLast; ++k) take(k);
@@ -294,9 +369,12 @@ bool findIsoCrossing(const S& s, const FrameContext& f, const SideContext& sc, c
   for (long long k = 0; k <= n + 1; ++k) {
     const double t = k <= n ? t0 + static_cast<double>(k) * dt : t1;
     if (k == n + 1 && !(t1 - (t0 + static_cast<double>(n) * dt) > 1e-9 * dt)) break;
-    if (sc.skip && !sc.visible[detail::brickAt(*f.bricks, ray.at(t))]) {
+    const float fv = valueAt(t);
+    const bool crossed = havePrev && ((fPrev < 0.0f && fv > 0.0f) || (fPrev > 0.0f && fv < 0.0f));
+    if (!crossed && sc.skip && !sc.visible[detail::brickAt(*f.bricks, ray.at(t))]) {
       // The whole brick lies on one side of the iso value, and so does its exit face: restart
-      // the bracket there so a crossing just past the face is not missed.
+      // the bracket there so a crossing just past the face is not missed. (A crossing between
+      // the previous sample and this one, just before the face, is handled below first.)
       const double exit = std::min(t1, detail::brickExit(ray, ray.at(t), *f.bricks, t, detail::inverse(ray.direction)));
       const long long next = static_cast<long long>(std::floor((exit - t0) / dt));
       if (next > k) {
@@ -307,12 +385,11 @@ bool findIsoCrossing(const S& s, const FrameContext& f, const SideContext& sc, c
         continue;
       }
     }
-    const float fv = valueAt(t);
     if (fv == 0.0f) {
       tHit = t;
       return true;
     }
-    if (havePrev && ((fPrev < 0.0f && fv > 0.0f) || (fPrev > 0.0f && fv < 0.0f))) {
+    if (crossed) {
       if (!iso.refineHit) {
         tHit = t;
         return true;

@@ -12,6 +12,11 @@ bool clipToBox(Ray& ray, const int dims[3], double t0, double t1) {
     const double o = ray.origin[a];
     const double d = ray.direction[a];
     const double hi = static_cast<double>(dims[a] - 1);
+    if (std::isnan(o) || std::isnan(d)) { // std::max/min below would silently drop a NaN
+      t0 = 1.0;
+      t1 = 0.0;
+      break;
+    }
     if (d == 0.0) {
       if (o < 0.0 || o > hi) {
         t0 = 1.0;

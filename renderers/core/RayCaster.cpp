@@ -81,10 +81,17 @@ void RayCaster::setVolume(ScalarKind kind, const void* data, const int dims[3],
                           const double spacing[3], std::uint64_t version) {
   // The mapper binds every frame: keep the bound volume (and its bricked copy) when nothing
   // about the data changed.
-  if (bound_ && version == version_ && kind == kind_ && data == data_ &&
-      std::equal(dims, dims + 3, bound_->dims) && std::equal(spacing, spacing + 3, bound_->spacing)) {
+  // Derived data also depends on the geometry: a new size or spacing under the same version
+  // must not reuse gradients or bricks of the old one.
+  bool sameGeometry = static_cast<bool>(bound_);
+  for (int i = 0; i < 3 && sameGeometry; ++i) {
+    sameGeometry = dims[i] == bound_->dims[i] && (spacing[i] > 0 ? spacing[i] : 1.0) == bound_->spacing[i];
+  }
+  if (sameGeometry && version == version_ && kind == kind_ && data == data_) {
     return;
   }
+  const void* previousData = data_;
+  const ScalarKind previousKind = kind_;
   kind_ = kind;
   data_ = data;
   switch (kind) {
@@ -93,7 +100,7 @@ void RayCaster::setVolume(ScalarKind kind, const void* data, const int dims[3],
   case ScalarKind::UInt16: bound_ = bind<std::uint16_t>(data, dims, spacing); break;
   case ScalarKind::Float32: bound_ = bind<float>(data, dims, spacing); break;
   }
-  if (version != version_) {
+  if (version != version_ || !sameGeometry || data != previousData || kind != previousKind) {
     gradientsValid_ = bricksValid_ = false;
   }
   version_ = version;

@@ -30,6 +30,18 @@ struct Cell {
   float fx = 0, fy = 0, fz = 0;
 };
 
+// Single-precision variant for the tight projection loops: positions below 2^16 keep a
+// resolution finer than 1/128 voxel, far below what trilinear weights can show.
+[[gnu::always_inline]] inline void cellOf(float p, int n, int& i, float& f) {
+  const float hi = static_cast<float>(n - 1);
+  p = p > 0.0f ? (p < hi ? p : hi) : 0.0f;
+  i = static_cast<int>(p);
+  if (i >= n - 1) {
+    i = n > 1 ? n - 2 : 0;
+  }
+  f = n > 1 ? p - static_cast<float>(i) : 0.0f;
+}
+
 template <typename T> struct NearestSampler {
   using Scalar = T;
   static constexpr bool kMayBeNaN = std::is_floating_point_v<T>;

@@ -1,0 +1,124 @@
+// voxlab::RayCastMapper end to end: against VTK's fixed-point mapper on the same generated
+// scene, bit-identical across thread counts, and its interactive mode. Needs an X server.
+#include <vtkSMPTools.h> // before anything that defines `emit` (TBB uses the word)
+
+#include "OffscreenRender.h"
+#include "TransferPreset.h"
+#include "VolumeLoader.h"
+#include "core/ImageMetrics.h"
+#include "vtk/RayCastMapper.h"
+
+#include <catch2/catch.hpp>
+
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
+
+#include <filesystem>
+
+using namespace voxlab;
+using Catch::Matchers::Contains;
+
+namespace {
+const std::filesystem::path kOut = VOXLAB_TEST_OUTPUT;
+
+OffscreenResult render(const LoadedVolume& vol, vtkVolumeProperty* property, const char* mapper,
+                       core::RenderMode mode) {
+  OffscreenRequest req;
+  req.leftMapper = mapper;
+  req.width = 200;
+  req.height = 200;
+  req.timedFrames = 0;
+  req.move.azimuth = 30;
+  req.move.elevation = 20;
+  req.move.zoom = 0.7;
+  req.technique[0].mode = mode;
+  req.technique[0].sampleDistance = 0.5; // both mappers take the same samples
+  req.technique[0].interactiveAdjust = false;
+  OffscreenResult r = renderOffscreen(vol, property, req);
+  REQUIRE(r.ok);
+  std::string error;
+  writePng(r.image, (kOut / (std::string("voxlab_vs_") + mapper + "_" + core::modeName(mode) + ".png")).string(), error);
+  return r;
+}
+
+double psnr(const RgbImage& a, const RgbImage& b) {
+  REQUIRE(a.pixels.size() == b.pixels.size());
+  return core::compareImages(a.pixels.data(), b.pixels.data(), a.pixels.size() / 3, 3, 3).psnr;
+}
+} // namespace
+
+TEST_CASE("our MIP and composite agree with vtkFixedPointVolumeRayCastMapper", "[render][gl][voxlab]") {
+  const LoadResult loaded = loadVolume("generated:marschner-lobb:64");
+  REQUIRE(loaded.ok);
+  vtkNew<vtkVolumeProperty> property;
+  applyPreset(*findPreset("grey-ramp"), 0.0, 1.0, property);
+  // Unshaded, same step, same transfer function: what is left is VTK's 15-bit fixed-point
+  // positions and weights, its table quantisation and where a grazing ray enters the box. On
+  // the default CT these scenes measure 40 dB; 30 dB leaves room for the generated volume's
+  // sharp rings while a camera 5 degrees off (see test_vtk_mappers.cpp) falls below 24 dB.
+  constexpr double kAgreementPsnr = 30.0;
+  for (core::RenderMode mode : {core::RenderMode::Mip, core::RenderMode::Composite}) {
+    const double p = psnr(render(loaded.volume, property, "voxlab", mode).image,
+                          render(loaded.volume, property, "fixedpoint", mode).image);
+    INFO(core::modeName(mode) << ": PSNR " << p << " dB");
+    CHECK(p > kAgreementPsnr);
+  }
+}
+
+TEST_CASE("the mapper prints its render plan", "[render][gl][voxlab]") {
+  const LoadResult loaded = loadVolume("generated:sphere:32");
+  REQUIRE(loaded.ok);
+  vtkNew<vtkVolumeProperty> property;
+  applyPreset(*findPreset("grey-ramp"), loaded.volume.info.range[0], loaded.volume.info.range[1], property);
+  property->ShadeOn(); // MIP must still build no gradients
+  const OffscreenResult r = render(loaded.volume, property, "voxlab", core::RenderMode::Mip);
+  CHECK_THAT(r.plan[0], Contains("mip, no shading, no gradients, no early termination"));
+  CHECK_THAT(r.plan[0], Contains("gradient volume: not built"));
+  const OffscreenResult c = render(loaded.volume, property, "voxlab", core::RenderMode::Composite);
+  CHECK_THAT(c.plan[0], Contains("composite, Phong shading, reads gradients, early ray termination"));
+}
+
+TEST_CASE("images are bit-identical for 1 and 2 threads", "[render][gl][voxlab]") {
+  const LoadResult loaded = loadVolume("generated:marschner-lobb:48");
+  REQUIRE(loaded.ok);
+  vtkNew<vtkVolumeProperty> property;
+  applyPreset(*findPreset("mri"), 0.0, 1.0, property);
+  vtkSMPTools::Initialize(1);
+  const RgbImage one = render(loaded.volume, property, "voxlab", core::RenderMode::Composite).image;
+  vtkSMPTools::Initialize(2);
+  const RgbImage two = render(loaded.volume, property, "voxlab", core::RenderMode::Composite).image;
+  vtkSMPTools::Initialize(0); // back to the default
+  REQUIRE(one.pixels.size() == two.pixels.size());
+  CHECK(one.pixels == two.pixels);
+}
+
+TEST_CASE("interactive mode renders a coarser image while the camera moves", "[render][gl][voxlab]") {
+  const LoadResult loaded = loadVolume("generated:sphere:32");
+  REQUIRE(loaded.ok);
+  vtkNew<vtkVolumeProperty> property;
+  applyPreset(*findPreset("grey-ramp"), loaded.volume.info.range[0], loaded.volume.info.range[1], property);
+  vtkNew<RayCastMapper> mapper;
+  mapper->SetInputData(loaded.volume.image);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(120, 120);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  window->SetDesiredUpdateRate(15.0); // what the interactor asks for while dragging
+  window->Render();
+  CHECK(mapper->GetLastFrameInteractive());
+  const core::RenderParams coarse = mapper->BuildParams(volume, true);
+  const core::RenderParams fine = mapper->BuildParams(volume, false);
+  CHECK(coarse.step == 2.0 * fine.step);
+  window->SetDesiredUpdateRate(0.0001); // still
+  window->Render();
+  CHECK_FALSE(mapper->GetLastFrameInteractive());
+}
