@@ -1,4 +1,5 @@
 find_package(Catch2 2.13 REQUIRED)
+find_package(Threads REQUIRED)
 include(Catch)
 
 add_library(voxlab_catch_main OBJECT catch_main.cpp)
@@ -22,7 +23,9 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 voxlab_test(voxlab_core_tests
   SOURCES core/test_histogram.cpp core/test_analytic_field.cpp core/test_image_metrics.cpp
-  LIBS voxlab_core LABELS core)
+          core/test_sampling.cpp core/test_raycast_iso.cpp core/test_raycast_modes.cpp
+          core/test_raycast_shading.cpp core/test_raycast_plan.cpp core/test_raycast_hardcases.cpp
+  LIBS voxlab_core Threads::Threads LABELS core)
 voxlab_test(voxlab_io_tests
   SOURCES io/test_fld.cpp io/test_tar_inv3.cpp
   LIBS voxlab_io VTK::IOImage ZLIB::ZLIB LABELS io)
@@ -30,7 +33,7 @@ voxlab_test(voxlab_app_tests
   SOURCES app/test_loader.cpp app/test_presets.cpp
   LIBS voxlab_app LABELS app)
 voxlab_test(voxlab_render_tests
-  SOURCES render/test_vtk_mappers.cpp
+  SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp
   LIBS voxlab_app LABELS "gl")
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp
@@ -47,6 +50,6 @@ add_test(NAME cli.render.fixedpoint
   COMMAND voxlab render --input generated:marschner-lobb:48 --mapper fixedpoint --size 160x120
           --frames 1 --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_render.png)
 set_tests_properties(cli.render.fixedpoint PROPERTIES
-  PASS_REGULAR_EXPRESSION "mapper fixedpoint: frame [0-9.]+ ms" LABELS gl)
+  PASS_REGULAR_EXPRESSION "mapper fixedpoint \\(composite\\): frame [0-9.]+ ms" LABELS gl)
 add_test(NAME cli.render.bad_mapper COMMAND voxlab render --input generated:ramp:8 --mapper nope --out x.png)
 set_tests_properties(cli.render.bad_mapper PROPERTIES WILL_FAIL TRUE)
