@@ -43,7 +43,7 @@ bool clipToBox(Ray& ray, const int dims[3], double t0, double t1) {
   return true;
 }
 
-Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3]) {
+Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3], double maxDistance) {
   const double nx = 2.0 * (g.originX + px + 0.5) / g.viewportWidth - 1.0;
   const double ny = 2.0 * (g.originY + py + 0.5) / g.viewportHeight - 1.0;
   const Vec3 nearW = g.worldFromNdc.transformPoint({nx, ny, -1.0});
@@ -59,7 +59,7 @@ Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3]) {
   r.origin = g.indexFromWorld.transformPoint(nearW);
   const Vec3 farI = g.indexFromWorld.transformPoint(farW);
   r.direction = (farI - r.origin) * (1.0 / len);
-  clipToBox(r, dims, 0.0, len);
+  clipToBox(r, dims, 0.0, std::min(len, maxDistance));
   return r;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // Rays in two spaces at once: index space (where the volume is sampled) and world space
 // (where steps, opacity and lighting are measured). t is world distance along the ray.
+#include <cmath>
+
 #include "core/Math.h"
 
 namespace voxlab::core {
@@ -34,6 +36,8 @@ struct FrameGeometry {
 
 // The ray through the centre of image pixel (px, py), relative to originX/originY, clipped to
 // the box of a volume with `dims` voxels.
-Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3]);
+// `maxDistance` (world units from the near plane) ends the ray early, e.g. at opaque geometry.
+Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3],
+             double maxDistance = INFINITY);
 
 } // namespace voxlab::core

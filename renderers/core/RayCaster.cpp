@@ -221,7 +221,8 @@ void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, 
   for (int y = y0; y < y1; ++y) {
     std::uint8_t* row = image + (static_cast<std::size_t>(y) * stride) * 4;
     for (int x = x0; x < x1; ++x) {
-      const Rgba c = castRay(pixel(x, y));
+      const double limit = depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
+      const Rgba c = castRay(pixelRay(geometry_, x, y, bound_ ? bound_->dims : frame_.dims, limit));
       std::uint8_t* p = row + static_cast<std::size_t>(x) * 4;
       p[0] = toByte(c.r);
       p[1] = toByte(c.g);

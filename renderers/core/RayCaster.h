@@ -34,6 +34,14 @@ public:
   // RGBA8 at image[(y * stride + x) * 4].
   void renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride) const;
 
+  // Per-pixel ray lengths (world units from the near plane, row-major over the rendered
+  // pixels, `stride` per row) where opaque geometry ends the rays; nullptr for none. The
+  // array must outlive renderTile() calls.
+  void setDepthLimits(const float* limits, int stride) {
+    depthLimits_ = limits;
+    depthStride_ = stride;
+  }
+
   // One ray, for tests and the ray probe: premultiplied RGBA in [0, 1].
   Rgba castRay(const Ray& ray) const;
   Ray pixel(int px, int py) const;
@@ -61,6 +69,8 @@ private:
   std::uint64_t gradientVersion_ = 0, brickVersion_ = 0, version_ = 0;
   bool gradientsValid_ = false, bricksValid_ = false;
   int gradientBuilds_ = 0;
+  const float* depthLimits_ = nullptr;
+  int depthStride_ = 0;
 };
 
 } // namespace voxlab::core

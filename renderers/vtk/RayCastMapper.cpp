@@ -244,6 +244,7 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   const int iw = x1 - x0, ih = y1 - y0;
 
   this->Caster->prepare(this->BuildParams(vol, interactive), g);
+  this->ComputeDepthLimits(ren, g, x0, y0, iw, ih, factor);
   this->PlanDescription = this->Caster->plan().describe();
   this->Image.assign(static_cast<std::size_t>(iw) * ih * 4, 0);
   const int tilesX = (iw + kTile - 1) / kTile, tilesY = (ih + kTile - 1) / kTile;
@@ -262,6 +263,45 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   this->LastInteractive = interactive;
   this->LastRenderMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
   this->TimeToDraw = this->LastRenderMs / 1000.0;
+}
+
+void RayCastMapper::ComputeDepthLimits(vtkRenderer* ren, const core::FrameGeometry& g, int x0, int y0,
+                                       int iw, int ih, int factor) {
+  // Opaque geometry drawn before the volume (axes, widgets, surfaces) ends the rays where it
+  // is, as VTK's own CPU mapper does; background pixels (depth 1) leave them alone.
+  this->DepthLimits.clear();
+  this->Caster->setDepthLimits(nullptr, 0);
+  vtkRenderWindow* win = ren->GetRenderWindow();
+  if (!win || ren->GetNumberOfPropsRendered() == 0) return;
+  int* origin = ren->GetOrigin();
+  int* size = ren->GetSize();
+  const int wx0 = origin[0] + x0 * factor, wy0 = origin[1] + y0 * factor;
+  const int wx1 = std::min(origin[0] + size[0], origin[0] + (x0 + iw) * factor) - 1;
+  const int wy1 = std::min(origin[1] + size[1], origin[1] + (y0 + ih) * factor) - 1;
+  if (wx1 < wx0 || wy1 < wy0) return;
+  std::vector<float> z(static_cast<std::size_t>(wx1 - wx0 + 1) * (wy1 - wy0 + 1));
+  if (!win->GetZbufferData(wx0, wy0, wx1, wy1, z.data())) return;
+  const int zw = wx1 - wx0 + 1;
+  bool any = false;
+  this->DepthLimits.assign(static_cast<std::size_t>(iw) * ih, INFINITY);
+  for (int j = 0; j < ih; ++j) {
+    for (int i = 0; i < iw; ++i) {
+      const int zx = std::min(zw - 1, i * factor + factor / 2), zy = std::min(wy1 - wy0, j * factor + factor / 2);
+      const float depth = z[static_cast<std::size_t>(zy) * zw + zx];
+      if (!(depth < 1.0f)) continue;
+      const double nx = 2.0 * (x0 + i + 0.5) / g.viewportWidth - 1.0;
+      const double ny = 2.0 * (y0 + j + 0.5) / g.viewportHeight - 1.0;
+      const core::Vec3 nearW = g.worldFromNdc.transformPoint({nx, ny, -1.0});
+      const core::Vec3 hitW = g.worldFromNdc.transformPoint({nx, ny, 2.0 * depth - 1.0});
+      this->DepthLimits[static_cast<std::size_t>(j) * iw + i] = static_cast<float>(core::length(hitW - nearW));
+      any = true;
+    }
+  }
+  if (any) {
+    this->Caster->setDepthLimits(this->DepthLimits.data(), iw);
+  } else {
+    this->DepthLimits.clear();
+  }
 }
 
 void RayCastMapper::PrintSelf(ostream& os, vtkIndent indent) {

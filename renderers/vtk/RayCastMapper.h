@@ -17,6 +17,7 @@ class vtkRayCastImageDisplayHelper;
 namespace voxlab {
 namespace core {
 class RayCaster;
+struct FrameGeometry;
 }
 
 class RayCastMapper : public vtkVolumeMapper {
@@ -47,12 +48,15 @@ private:
   RayCastMapper(const RayCastMapper&) = delete;
   void operator=(const RayCastMapper&) = delete;
   bool BindInput(); // false (with an error) for an input we cannot render
+  void ComputeDepthLimits(vtkRenderer* ren, const core::FrameGeometry& g, int x0, int y0, int iw,
+                          int ih, int factor);
 
   Technique TechniqueSettings;
   std::unique_ptr<core::RayCaster> Caster;
   vtkRayCastImageDisplayHelper* Display = nullptr;
   std::vector<unsigned char> Image;
   std::vector<float> Converted; // float copy of inputs of other scalar types
+  std::vector<float> DepthLimits; // per rendered pixel: where opaque geometry ends the ray
   vtkMTimeType ConvertedTime = 0;
   std::string PlanDescription;
   double LastRenderMs = 0.0;

@@ -10,12 +10,22 @@
 
 #include <catch2/catch.hpp>
 
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkColorTransferFunction.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkSphereSource.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 using namespace voxlab;
@@ -121,4 +131,66 @@ TEST_CASE("interactive mode renders a coarser image while the camera moves", "[r
   window->SetDesiredUpdateRate(0.0001); // still
   window->Render();
   CHECK_FALSE(mapper->GetLastFrameInteractive());
+}
+
+TEST_CASE("opaque geometry inside the volume ends the rays where it is", "[render][gl][voxlab]") {
+  // A constant 33^3 volume (box 32 units deep), white, 0.05 opacity per unit, with an opaque
+  // flat red sphere of radius 4 at its centre, seen along -z. The centre ray crosses 12 units of
+  // volume before the sphere: alpha 1 - 0.95^12 = 0.46, so green = 0.46 (white over red). If
+  // the ray ignored the sphere it would cross 32 units: green 1 - 0.95^32 = 0.81.
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(33, 33, 33);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  std::fill_n(static_cast<float*>(image->GetScalarPointer()), 33 * 33 * 33, 1.0f);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 1, 1, 1);
+  color->AddRGBPoint(2.0, 1, 1, 1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.05);
+  opacity->AddPoint(2.0, 0.05);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  vtkNew<RayCastMapper> mapper;
+  mapper->SetInputData(image);
+  Technique t;
+  t.sampleDistance = 0.25;
+  t.interactiveAdjust = false;
+  t.skipEmptySpace = false;
+  mapper->SetTechnique(t);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(16, 16, 16);
+  sphere->SetRadius(4);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(48);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(sphereMapper);
+  actor->GetProperty()->SetColor(1, 0, 0);
+  actor->GetProperty()->SetAmbient(1.0);
+  actor->GetProperty()->SetDiffuse(0.0);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0, 0, 0);
+  renderer->AddActor(actor);
+  renderer->AddVolume(volume);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(101, 101);
+  window->AddRenderer(renderer);
+  renderer->GetActiveCamera()->SetFocalPoint(16, 16, 16);
+  renderer->GetActiveCamera()->SetPosition(16, 16, 120);
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  const RgbImage shot = captureWindow(window);
+  const std::uint8_t* centre = &shot.pixels[(50 * 101 + 50) * 3];
+  INFO("centre pixel " << int(centre[0]) << " " << int(centre[1]) << " " << int(centre[2]));
+  CHECK(centre[0] >= 250);
+  // Discrete steps and the sphere's tessellation move the crossing by well under a unit:
+  // +-0.05 covers +-1 unit of path.
+  CHECK_THAT(centre[1] / 255.0, Catch::Matchers::WithinAbs(1.0 - std::pow(0.95, 12.0), 0.05));
 }
