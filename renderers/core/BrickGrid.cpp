@@ -6,19 +6,22 @@
 
 namespace voxlab::core {
 
-template <typename T> void BrickGrid::build(const VolumeView<T>& v) {
-  auto bricks = [](int n) { return std::max(1, (n - 1 + kBrick - 1) / kBrick); };
-  bx_ = bricks(v.nx);
-  by_ = bricks(v.ny);
-  bz_ = bricks(v.nz);
-  lo_.assign(static_cast<std::size_t>(bx_) * by_ * bz_, std::numeric_limits<float>::infinity());
-  hi_.assign(lo_.size(), -std::numeric_limits<float>::infinity());
-  for (int k = 0; k < bz_; ++k) {
-    const int z0 = k * kBrick, z1 = std::min(v.nz - 1, z0 + kBrick);
-    for (int j = 0; j < by_; ++j) {
-      const int y0 = j * kBrick, y1 = std::min(v.ny - 1, y0 + kBrick);
-      for (int i = 0; i < bx_; ++i) {
-        const int x0 = i * kBrick, x1 = std::min(v.nx - 1, x0 + kBrick);
+template <typename T, int B>
+void BrickGrid::ranges(const VolumeView<T>& v, int& nbx, int& nby, int& nbz, std::vector<float>& los,
+                       std::vector<float>& his) {
+  auto bricks = [](int n) { return std::max(1, (n - 1 + B - 1) / B); };
+  nbx = bricks(v.nx);
+  nby = bricks(v.ny);
+  nbz = bricks(v.nz);
+  los.assign(static_cast<std::size_t>(nbx) * nby * nbz, std::numeric_limits<float>::infinity());
+  his.assign(los.size(), -std::numeric_limits<float>::infinity());
+  std::size_t b = 0;
+  for (int k = 0; k < nbz; ++k) {
+    const int z0 = k * B, z1 = std::min(v.nz - 1, z0 + B);
+    for (int j = 0; j < nby; ++j) {
+      const int y0 = j * B, y1 = std::min(v.ny - 1, y0 + B);
+      for (int i = 0; i < nbx; ++i, ++b) {
+        const int x0 = i * B, x1 = std::min(v.nx - 1, x0 + B);
         float lo = std::numeric_limits<float>::infinity(), hi = -lo;
         for (int z = z0; z <= z1; ++z)
           for (int y = y0; y <= y1; ++y) {
@@ -29,11 +32,16 @@ template <typename T> void BrickGrid::build(const VolumeView<T>& v) {
               hi = s > hi ? s : hi;
             }
           }
-        lo_[index(i, j, k)] = lo;
-        hi_[index(i, j, k)] = hi;
+        los[b] = lo;
+        his[b] = hi;
       }
     }
   }
+}
+
+template <typename T> void BrickGrid::build(const VolumeView<T>& v) {
+  ranges<T, kBrick>(v, bx_, by_, bz_, lo_, hi_);
+  ranges<T, kFine>(v, fx_, fy_, fz_, fineLo_, fineHi_);
 }
 
 template void BrickGrid::build<std::uint8_t>(const VolumeView<std::uint8_t>&);

@@ -25,6 +25,15 @@ public:
   }
   float minimum(std::size_t b) const { return lo_[b]; }
   float maximum(std::size_t b) const { return hi_[b]; }
+  // A finer level of kFine^3-cell blocks for the per-sample test of the projections: small
+  // enough to hug the data, and (a few hundred KB for a CT) small enough to stay in cache.
+  static constexpr int kFine = 4;
+  std::size_t fineIndex(int ci, int cj, int ck) const { // of the block holding cell (ci, cj, ck)
+    return (static_cast<std::size_t>(ck / kFine) * fy_ + cj / kFine) * fx_ + ci / kFine;
+  }
+  float fineMinimum(std::size_t b) const { return fineLo_[b]; }
+  float fineMaximum(std::size_t b) const { return fineHi_[b]; }
+
   // Brick holding index-space position p along one axis.
   static int brickOf(double p, int bricks) {
     const int b = static_cast<int>(p * (1.0 / kBrick));
@@ -32,8 +41,11 @@ public:
   }
 
 private:
-  std::vector<float> lo_, hi_;
-  int bx_ = 0, by_ = 0, bz_ = 0;
+  template <typename T, int B>
+  static void ranges(const VolumeView<T>& v, int& nx, int& ny, int& nz, std::vector<float>& lo,
+                     std::vector<float>& hi);
+  std::vector<float> lo_, hi_, fineLo_, fineHi_;
+  int bx_ = 0, by_ = 0, bz_ = 0, fx_ = 0, fy_ = 0, fz_ = 0;
 };
 
 } // namespace voxlab::core

@@ -84,19 +84,6 @@ template <typename T> struct BrickedSampler {
   [[gnu::always_inline]] inline float operator()(double x, double y, double z) const {
     return value(locate(x, y, z));
   }
-  // For MIP (Max) / MinIP: the interpolated value only when the cell's corners can beat
-  // `best` (the interpolant never leaves the corners' range), else false without the lerps.
-  template <bool Max>
-  [[gnu::always_inline]] inline bool valueBeyond(const Cell& c, float best, float& out) const {
-    constexpr int dy = BrickedVolume<T>::kEdge, dz = dy * dy;
-    const T* p = b->cell(c.i, c.j, c.k);
-    const T q[8] = {p[0], p[1], p[dy], p[dy + 1], p[dz], p[dz + 1], p[dz + dy], p[dz + dy + 1]};
-    T e = q[0];
-    for (int i = 1; i < 8; ++i) e = Max ? (q[i] > e ? q[i] : e) : (q[i] < e ? q[i] : e);
-    if (Max ? !(static_cast<float>(e) > best) : !(static_cast<float>(e) < best)) return false;
-    out = value(c);
-    return true;
-  }
   [[gnu::always_inline]] inline float value(const Cell& c) const {
     constexpr int dy = BrickedVolume<T>::kEdge, dz = dy * dy;
     const T* p = b->cell(c.i, c.j, c.k);

@@ -190,8 +190,9 @@ struct MidpointGrid {
   }
 };
 
-template <class S> struct HasValueBeyond : std::false_type {};
-template <typename T> struct HasValueBeyond<BrickedSampler<T>> : std::true_type {};
+// Samplers whose cells the projections test against the fine block ranges first.
+template <class S> struct IsBricked : std::false_type {};
+template <typename T> struct IsBricked<BrickedSampler<T>> : std::true_type {};
 
 // Number of whole steps in [t0, t1] (at least 0).
 inline long long stepsIn(double t0, double t1, double dt) {
@@ -294,14 +295,19 @@ void projectionSegment(const void* sp, const FrameContext& f, const SideContext&
   float best = Max ? -INFINITY : INFINITY;
   bool any = false;
   const Vec3 base = ray.at(t0), stride = ray.direction * dt;
+  const BrickGrid* fine = sc.skip ? f.bricks : nullptr;
   auto take = [&](long long k) __attribute__((always_inline)) {
     const double kd = static_cast<double>(k);
     const Vec3 p = k <= n ? Vec3{base.x + kd * stride.x, base.y + kd * stride.y, base.z + kd * stride.z}
                           : ray.at(t1);
     float v;
-    if constexpr (detail::HasValueBeyond<S>::value) {
+    if constexpr (detail::IsBricked<S>::value) {
       const Cell c = s.locate(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z));
-      if (!s.template valueBeyond<Max>(c, best, v)) return;
+      if (fine) { // the cell's 4^3 block cannot win: no voxel load at all
+        const std::size_t blk = fine->fineIndex(c.i, c.j, c.k);
+        if (Max ? !(fine->fineMaximum(blk) > best) : !(fine->fineMinimum(blk) < best)) return;
+      }
+      v = s.value(c); // measured: a corner-range test here costs more than the lerps it saves
     } else {
       v = s(p.x, p.y, p.z);
     }
