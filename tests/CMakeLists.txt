@@ -51,5 +51,10 @@ add_test(NAME cli.render.fixedpoint
           --frames 1 --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_render.png)
 set_tests_properties(cli.render.fixedpoint PROPERTIES
   PASS_REGULAR_EXPRESSION "mapper fixedpoint \\(composite\\): frame [0-9.]+ ms" LABELS gl)
+# Without a display the viewer must render one screenshot and exit, never hang.
+add_test(NAME cli.viewer.no_display
+  COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY $<TARGET_FILE:voxlab> generated:sphere:32)
+set_tests_properties(cli.viewer.no_display PROPERTIES
+  PASS_REGULAR_EXPRESSION "screenshot saved: voxlab-screenshot.png" TIMEOUT 120 LABELS gl)
 add_test(NAME cli.render.bad_mapper COMMAND voxlab render --input generated:ramp:8 --mapper nope --out x.png)
 set_tests_properties(cli.render.bad_mapper PROPERTIES WILL_FAIL TRUE)

@@ -409,7 +409,7 @@ void MainWindow::restoreSettings() {
   restoreState(s.value("window/state").toByteArray());
   recent_ = s.value("recentFiles").toStringList();
   updateRecentMenu();
-  const QString left = options_.leftMapper.isEmpty() ? s.value("view/leftMapper", "gpu").toString() : options_.leftMapper;
+  const QString left = options_.leftMapper.isEmpty() ? s.value("view/leftMapper", "voxlab").toString() : options_.leftMapper;
   const QString right = options_.rightMapper.isEmpty() ? s.value("view/rightMapper", "fixedpoint").toString()
                                                        : options_.rightMapper;
   view_->setMapper(Side::Left, left.toStdString());

@@ -23,13 +23,16 @@ bool haveDisplay() {
 
 // VTK's X render window aborts the process without an X server. With no display, run the
 // same command under a private Xvfb when one is installed, else say what to do.
-[[noreturn]] void reexecUnderXvfb(int argc, char** argv) {
+[[noreturn]] void reexecUnderXvfb(int argc, char** argv, const std::vector<std::string>& extra = {}) {
   if (std::getenv("VOXLAB_XVFB_CHILD") == nullptr) {
     setenv("VOXLAB_XVFB_CHILD", "1", 1);
     std::vector<char*> args{const_cast<char*>("xvfb-run"), const_cast<char*>("-a"),
                             const_cast<char*>("-s"), const_cast<char*>("-screen 0 1920x1200x24")};
     for (int i = 0; i < argc; ++i) {
       args.push_back(argv[i]);
+    }
+    for (const std::string& e : extra) {
+      args.push_back(const_cast<char*>(e.c_str()));
     }
     args.push_back(nullptr);
     execvp("xvfb-run", args.data());
@@ -63,14 +66,15 @@ int runViewer(int argc, char** argv, const std::vector<std::string>& args) {
       return 2;
     } else source = QString::fromStdString(a);
   }
-  const bool headless = !haveDisplay();
-  if (headless && options.screenshot.isEmpty()) {
-    options.screenshot = "voxlab-screenshot.png";
-    std::cerr << "voxlab: no display; rendering the view once into " << options.screenshot.toStdString()
-              << " instead of opening a window\n";
-  }
-  if (headless) {
-    reexecUnderXvfb(argc, argv); // with --screenshot now in place when re-run
+  if (!haveDisplay()) {
+    // A window nobody can see would run forever: render the view once instead.
+    std::vector<std::string> extra;
+    if (options.screenshot.isEmpty()) {
+      extra = {"--screenshot", "voxlab-screenshot.png"};
+      std::cerr << "voxlab: no display; rendering the view once into voxlab-screenshot.png "
+                   "instead of opening a window\n";
+    }
+    reexecUnderXvfb(argc, argv, extra);
   }
   voxlab::VtkViewport::setDefaultSurfaceFormat();
   QApplication app(argc, argv);

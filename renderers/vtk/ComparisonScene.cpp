@@ -35,7 +35,7 @@ ComparisonScene::ComparisonScene(vtkRenderWindow* window) : window_(window) {
     attachTimer(side);
   }
   sides_[1].renderer->SetActiveCamera(sides_[0].renderer->GetActiveCamera());
-  setMapper(Side::Left, "gpu");
+  setMapper(Side::Left, "voxlab"); // ours against VTK's CPU reference by default
   setMapper(Side::Right, "fixedpoint");
   updateViewports();
 }
