@@ -202,15 +202,15 @@ inline long long stepsIn(double t0, double t1, double dt) {
 
 } // namespace detail
 
-// Front-to-back compositing with a 1D transfer function. Midpoint rule: sample k stands for
-// [t0 + k dt, t0 + (k+1) dt]; a shorter last interval gets its opacity corrected for its length.
-template <class S, bool Shade>
-void compositeSegment(const void* sp, const FrameContext& f, const SideContext& sc, const Ray& ray,
-                      double t0, double t1, Accum& acc) {
-  const S& s = *static_cast<const S*>(sp);
-  const SideParams& side = *sc.params;
-  const detail::MidpointGrid grid(t0, t1, f.step);
-  const double restExponent = grid.rest / f.unitDistance;
+// Front-to-back compositing along the midpoint grid of [t0, t1], shared by the 1D transfer
+// function and Levoy's weighting: classify(v, cell, last, colour, alpha) gives a sample's
+// colour and its opacity for its interval (the shorter last one included) and returns false
+// when it contributes nothing. Invisible bricks are stepped over; the samples taken are the
+// same as without skipping, so is the image.
+template <class S, bool Shade, class Classify>
+[[gnu::always_inline]] inline void compositeMarch(const S& s, const FrameContext& f, const SideContext& sc,
+                                                  const Ray& ray, const detail::MidpointGrid& grid,
+                                                  double t0, double t1, Accum& acc, Classify&& classify) {
   auto march = [&](long long kb, long long ke) __attribute__((always_inline)) {
     for (long long k = kb; k < ke; ++k) {
       const Vec3 p = ray.at(grid.at(k));
@@ -219,13 +219,10 @@ void compositeSegment(const void* sp, const FrameContext& f, const SideContext& 
       if constexpr (S::kMayBeNaN) {
         if (std::isnan(v)) continue; // NaN voxels are transparent
       }
-      const Rgba& e = sc.stepTable.lookup(v);
-      float alpha = e.a;
-      if (k == grid.n) { // the shorter last interval
-        alpha = static_cast<float>(1.0 - std::pow(1.0 - std::min(1.0f, side.transfer.lookup(v).a), restExponent));
-      }
-      if (alpha <= 0.0f) continue; // shading only for samples that contribute
-      const Rgb c = detail::shaded<S, Shade>(s, f, sc, ray, cell, Rgb{e.r, e.g, e.b});
+      Rgb c;
+      float alpha = 0.0f;
+      if (!classify(v, cell, k == grid.n, c, alpha)) continue; // shading only where it counts
+      c = detail::shaded<S, Shade>(s, f, sc, ray, cell, c);
       acc.under(c.r * alpha, c.g * alpha, c.b * alpha, alpha);
       if (acc.a >= f.earlyTerminationAlpha) return false;
     }
@@ -235,49 +232,51 @@ void compositeSegment(const void* sp, const FrameContext& f, const SideContext& 
     march(0, grid.count());
     return;
   }
-  // Invisible bricks (zero opacity over their whole value range) are stepped over; the samples
-  // taken are the same as without skipping, so is the image.
   detail::walkBricks(*f.bricks, ray, t0, t1, [&](std::size_t b, double ta, double tb) {
     return !sc.visible[b] || march(grid.firstAtOrAfter(ta), grid.firstAtOrAfter(tb));
   });
 }
 
-// Levoy's gradient-magnitude weighted opacity, composited front to back like compositeSegment.
+// Opacity of a shorter last interval: per-unit opacity a over `exponent` = length / unit.
+inline float intervalOpacity(float a, double exponent) {
+  return static_cast<float>(1.0 - std::pow(1.0 - std::min(1.0f, a), exponent));
+}
+
+// Compositing with a 1D transfer function.
+template <class S, bool Shade>
+void compositeSegment(const void* sp, const FrameContext& f, const SideContext& sc, const Ray& ray,
+                      double t0, double t1, Accum& acc) {
+  const S& s = *static_cast<const S*>(sp);
+  const SideParams& side = *sc.params;
+  const detail::MidpointGrid grid(t0, t1, f.step);
+  const double restExponent = grid.rest / f.unitDistance;
+  compositeMarch<S, Shade>(s, f, sc, ray, grid, t0, t1, acc,
+                           [&](float v, const Cell&, bool last, Rgb& c, float& alpha) {
+                             const Rgba& e = sc.stepTable.lookup(v);
+                             alpha = last ? intervalOpacity(side.transfer.lookup(v).a, restExponent) : e.a;
+                             c = {e.r, e.g, e.b};
+                             return alpha > 0.0f;
+                           });
+}
+
+// Levoy's gradient-magnitude weighted opacity.
 template <class S, bool Shade>
 void levoySegment(const void* sp, const FrameContext& f, const SideContext& sc, const Ray& ray,
                   double t0, double t1, Accum& acc) {
   const S& s = *static_cast<const S*>(sp);
-  const SideParams& side = *sc.params;
-  const LevoyParams& lp = side.levoy;
+  const LevoyParams& lp = sc.params->levoy;
   const detail::MidpointGrid grid(t0, t1, f.step);
   const double restExponent = grid.rest / f.unitDistance;
   const float lutScale = static_cast<float>(SideContext::kLevoyLut - 1);
-  auto march = [&](long long kb, long long ke) __attribute__((always_inline)) {
-    for (long long k = kb; k < ke; ++k) {
-      const Vec3 p = ray.at(grid.at(k));
-      const Cell cell = s.locate(p.x, p.y, p.z);
-      const float v = s.value(cell);
-      if constexpr (S::kMayBeNaN) {
-        if (std::isnan(v)) continue;
-      }
-      const float unitAlpha = levoyOpacity(lp, v, detail::worldGradient(s, f, cell), sc.maxGradient);
-      if (unitAlpha <= 0.0f) continue;
-      const float alpha =
-          k == grid.n ? static_cast<float>(1.0 - std::pow(1.0 - std::min(1.0f, unitAlpha), restExponent))
-                      : sc.levoyStepAlpha[static_cast<std::size_t>(std::min(1.0f, unitAlpha) * lutScale + 0.5f)];
-      const Rgb c = detail::shaded<S, Shade>(s, f, sc, ray, cell, Rgb{lp.color.r, lp.color.g, lp.color.b});
-      acc.under(c.r * alpha, c.g * alpha, c.b * alpha, alpha);
-      if (acc.a >= f.earlyTerminationAlpha) return false;
-    }
-    return true;
-  };
-  if (!sc.skip) {
-    march(0, grid.count());
-    return;
-  }
-  detail::walkBricks(*f.bricks, ray, t0, t1, [&](std::size_t b, double ta, double tb) {
-    return !sc.visible[b] || march(grid.firstAtOrAfter(ta), grid.firstAtOrAfter(tb));
-  });
+  compositeMarch<S, Shade>(
+      s, f, sc, ray, grid, t0, t1, acc, [&](float v, const Cell& cell, bool last, Rgb& c, float& alpha) {
+        const float unit = levoyOpacity(lp, v, detail::worldGradient(s, f, cell), sc.maxGradient);
+        if (unit <= 0.0f) return false;
+        alpha = last ? intervalOpacity(unit, restExponent)
+                     : sc.levoyStepAlpha[static_cast<std::size_t>(std::min(1.0f, unit) * lutScale + 0.5f)];
+        c = {lp.color.r, lp.color.g, lp.color.b};
+        return true;
+      });
 }
 
 // Maximum (Max = true) or minimum intensity projection: samples at t0 + k dt and at t1, the
