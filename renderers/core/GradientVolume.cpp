@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cmath>
 #include <cstdint>
 
 namespace voxlab::core {
@@ -53,6 +54,16 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v) {
 Gradient GradientVolume::sampleNearest(double x, double y, double z) const {
   auto idx = [](double p, int n) { return std::clamp(static_cast<int>(std::floor(p + 0.5)), 0, n - 1); };
   return at(idx(x, nx_), idx(y, ny_), idx(z, nz_));
+}
+
+float GradientVolume::maxMagnitude(const Mat3& n) const {
+  double maxSq = 0.0;
+  for (const Gradient& g : g_) {
+    const Vec3 w = n * Vec3{g.x, g.y, g.z};
+    const double m = dot(w, w);
+    if (m > maxSq && m <= DBL_MAX) maxSq = m; // skips NaN and Inf
+  }
+  return static_cast<float>(std::sqrt(maxSq));
 }
 
 template void GradientVolume::build<std::uint8_t>(const VolumeView<std::uint8_t>&);

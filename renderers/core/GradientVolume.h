@@ -31,6 +31,9 @@ public:
   // Largest world-space gradient magnitude (index gradient divided by spacing); 0 for a
   // constant volume.
   float maxWorldMagnitude() const { return maxMagnitude_; }
+  // Largest magnitude of normalFromIndex * g over all voxels: the maximum under a camera or
+  // prop transform that also scales or shears (one pass over the volume).
+  float maxMagnitude(const Mat3& normalFromIndex) const;
 
   // Trilinear interpolation of the stored gradients at an index-space position.
   [[gnu::always_inline]] inline Gradient sampleLinear(double x, double y, double z) const {

@@ -1,6 +1,7 @@
 #include "core/RayCaster.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 
 namespace voxlab::core {
@@ -111,7 +112,17 @@ bool RayCaster::hasVolume() const { return static_cast<bool>(bound_); }
 void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePlan& plan) {
   ctx.params = &p;
   ctx.stepTable = p.transfer.correctedForStep(params_.step, params_.unitDistance);
-  ctx.maxGradient = gradientsValid_ ? gradients_.maxWorldMagnitude() : 0.0f;
+  ctx.maxGradient = 0.0f;
+  if (gradientsValid_ && p.mode == RenderMode::Levoy) {
+    // Levoy's triangle is scaled by the largest gradient the frame can see, which depends on
+    // the normal matrix (a scaled prop or camera); cached until that matrix changes.
+    if (!levoyMaxValid_ || std::memcmp(levoyMaxMatrix_.m, frame_.normalFromIndex.m, sizeof levoyMaxMatrix_.m) != 0) {
+      levoyMax_ = gradients_.maxMagnitude(frame_.normalFromIndex);
+      levoyMaxMatrix_ = frame_.normalFromIndex;
+      levoyMaxValid_ = true;
+    }
+    ctx.maxGradient = levoyMax_;
+  }
   ctx.skip = plan.emptySpaceSkipping && bricksValid_;
   if (plan.shading) ctx.shader.setup(p.lighting);
   if (p.mode == RenderMode::Levoy) {
@@ -151,6 +162,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   plan_ = makePlan(params_);
   if (!bound_) return;
   if (plan_.gradientVolume && !gradientsValid_) {
+    levoyMaxValid_ = false;
     bound_->buildGradients(gradients_);
     gradientsValid_ = true;
     ++gradientBuilds_;

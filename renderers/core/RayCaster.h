@@ -69,6 +69,9 @@ private:
   std::uint64_t gradientVersion_ = 0, brickVersion_ = 0, version_ = 0;
   bool gradientsValid_ = false, bricksValid_ = false;
   int gradientBuilds_ = 0;
+  Mat3 levoyMaxMatrix_;
+  float levoyMax_ = 0.0f;
+  bool levoyMaxValid_ = false;
   const float* depthLimits_ = nullptr;
   int depthStride_ = 0;
 };

@@ -358,3 +358,25 @@ TEST_CASE("the cutting plane switches modes exactly at the plane for parallel ra
     }
   }
 }
+
+TEST_CASE("Levoy weighting is invariant under a normal matrix that scales gradients", "[core][levoy]") {
+  // f = x seen through a frame whose normal matrix doubles x gradients (a prop scaled by 1/2
+  // along x): every world gradient is 2 and so is the largest, so the triangle's half-width
+  // is still the radius and the opacities are those of the unscaled case, with and without
+  // empty-space skipping.
+  const Grid<float> g = makeGrid<float>(16, 8, 8, [](int x, int, int) { return x; });
+  RayCaster rc;
+  bind(rc, g);
+  FrameGeometry scaled;
+  scaled.normalFromIndex.m[0] = 2.0;
+  for (bool skip : {false, true}) {
+    RenderParams p = levoyParams(7.0f, 2.0f, {1, 1, 1, 0.6f}, 0.5, false);
+    p.skipEmptySpace = skip;
+    rc.prepare(p, scaled);
+    auto alphaAt = [&](double x) { return rc.castRay(makeRay({x, -1, 3.5}, {0, 1, 0}, g.dims)).a; };
+    INFO("skip " << skip);
+    checkLevoyAlpha(alphaAt(7.0), 0.6, 7.0);
+    checkLevoyAlpha(alphaAt(8.0), 0.3, 7.0);
+    CHECK(alphaAt(9.5) == 0.0f);
+  }
+}
