@@ -75,8 +75,7 @@ int main(int argc, char** argv) {
       continue;
     }
     if (c.vtkEquivalent && r[1].ok) {
-      const auto d = core::compareImages(r[0].image.pixels.data(), r[1].image.pixels.data(),
-                                         r[0].image.pixels.size() / 3, 3, 3);
+      const auto d = compare(r[0].image, r[1].image);
       std::printf("| %s | %s | %.1f | %.1f | %.2f | %.1f |\n", core::modeName(c.mode), c.shade ? "on" : "off",
                   r[0].medianFrameMs[0], r[1].medianFrameMs[0], r[1].medianFrameMs[0] / r[0].medianFrameMs[0], d.psnr);
     } else {

@@ -30,6 +30,16 @@ RgbImage captureWindow(vtkRenderWindow* window) {
   return out;
 }
 
+core::ImageDifference compare(const RgbImage& a, const RgbImage& b) {
+  if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size()) {
+    core::ImageDifference d;
+    d.maxAbsError = 255;
+    d.meanSquaredError = 255.0 * 255.0;
+    return d;
+  }
+  return core::compareImages(a.pixels.data(), b.pixels.data(), a.pixels.size() / 3, 3, 3);
+}
+
 bool writePng(const RgbImage& image, const std::string& path, std::string& error) {
   {
     std::ofstream probe(path, std::ios::binary | std::ios::app);

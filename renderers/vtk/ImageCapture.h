@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/ImageMetrics.h"
+
 class vtkRenderWindow;
 
 namespace voxlab {
@@ -16,6 +18,10 @@ struct RgbImage {
 
 // The window's current front-buffer image (call after Render()).
 RgbImage captureWindow(vtkRenderWindow* window);
+
+// Difference of two captures of the same size (PSNR 0 and maximum error 255 when the sizes
+// differ, so a mismatch can never pass as agreement).
+core::ImageDifference compare(const RgbImage& a, const RgbImage& b);
 
 // Writes an RGB image as PNG; returns false with a reason in `error`.
 bool writePng(const RgbImage& image, const std::string& path, std::string& error);

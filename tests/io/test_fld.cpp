@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "io_test_helpers.h"
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -22,34 +24,11 @@ using voxlab::writeFld;
 
 namespace {
 
-// Collects vtkErrorMacro output so failing reads stay quiet and the reason can be checked.
-class ErrorSink : public vtkCommand {
-public:
-  static ErrorSink* New() { return new ErrorSink; }
-  void Execute(vtkObject*, unsigned long, void* data) override {
-    text += data ? static_cast<const char*>(data) : "?";
-  }
-  // The executive adds its own "returned failure" error after a failed request.
-  void watch(vtkAlgorithm* a) {
-    a->AddObserver(vtkCommand::ErrorEvent, this);
-    a->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this);
-  }
-  std::string text;
-};
+using voxlab::test::ErrorSink;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("voxlab_fld_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
+// One temporary folder per test, removed afterwards.
+struct TempDir : voxlab::test::TempDir {
+  TempDir() : voxlab::test::TempDir("voxlab_fld_") {}
 };
 
 void writeText(const std::string& path, const std::string& text) {

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "io_test_helpers.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -31,33 +33,11 @@ using Catch::Contains;
 
 namespace {
 
-// Collects vtkErrorMacro output so failing reads stay quiet and the reason can be checked.
-class ErrorSink : public vtkCommand {
-public:
-  static ErrorSink* New() { return new ErrorSink; }
-  void Execute(vtkObject*, unsigned long, void* data) override {
-    text += data ? static_cast<const char*>(data) : "?";
-  }
-  void watch(vtkAlgorithm* a) { // the executive reports "returned failure" on its own
-    a->AddObserver(vtkCommand::ErrorEvent, this);
-    a->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this);
-  }
-  std::string text;
-};
+using voxlab::test::ErrorSink;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("voxlab_tar_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
+// One temporary folder per test, removed afterwards.
+struct TempDir : voxlab::test::TempDir {
+  TempDir() : voxlab::test::TempDir("voxlab_tar_") {}
 };
 
 // Hand-written tar so the tests need no tar binary and can produce every header variant.

@@ -54,10 +54,7 @@ OffscreenResult render(const LoadedVolume& vol, vtkVolumeProperty* property, con
   return r;
 }
 
-double psnr(const RgbImage& a, const RgbImage& b) {
-  REQUIRE(a.pixels.size() == b.pixels.size());
-  return core::compareImages(a.pixels.data(), b.pixels.data(), a.pixels.size() / 3, 3, 3).psnr;
-}
+double psnr(const RgbImage& a, const RgbImage& b) { return compare(a, b).psnr; }
 } // namespace
 
 TEST_CASE("our MIP and composite agree with vtkFixedPointVolumeRayCastMapper", "[render][gl][voxlab]") {

@@ -53,10 +53,7 @@ RgbImage render(const LoadedVolume& vol, vtkVolumeProperty* property, const std:
   return r.image;
 }
 
-double psnr(const RgbImage& a, const RgbImage& b) {
-  REQUIRE(a.pixels.size() == b.pixels.size());
-  return core::compareImages(a.pixels.data(), b.pixels.data(), a.pixels.size() / 3, 3, 3).psnr;
-}
+double psnr(const RgbImage& a, const RgbImage& b) { return compare(a, b).psnr; }
 
 // The mappers differ in sampling (15-bit fixed-point positions and weights vs float texture
 // lookups), step placement and opacity correction, and in whether a ray grazing the box edge
