@@ -25,6 +25,13 @@ public:
   std::string text;
 };
 
+// Runs a reader on `path` with its errors collected in `errors` (for INFO on failure).
+template <class Reader> void readQuietly(Reader* reader, ErrorSink* errors, const std::string& path) {
+  errors->watch(reader);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+}
+
 struct TempDir {
   std::filesystem::path path;
   explicit TempDir(const std::string& prefix) {

@@ -74,9 +74,7 @@ TEST_CASE("writeFld and FldReader round-trip byte and short volumes", "[io][fld]
 
   vtkNew<voxlab::FldReader> reader;
   vtkNew<ErrorSink> errors;
-  errors->watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
+  voxlab::test::readQuietly(reader.GetPointer(), errors.GetPointer(), path);
   INFO(errors->text);
   REQUIRE(reader->GetErrorCode() == vtkErrorCode::NoError);
   vtkImageData* out = reader->GetOutput();
@@ -122,9 +120,7 @@ TEST_CASE("FldReader rejects damaged headers with a reason", "[io][fld]") {
 
   vtkNew<voxlab::FldReader> reader;
   vtkNew<ErrorSink> errors;
-  errors->watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
+  voxlab::test::readQuietly(reader.GetPointer(), errors.GetPointer(), path);
   INFO(c.header << "\n--\n" << errors->text);
   CHECK(reader->GetErrorCode() != vtkErrorCode::NoError);
   CHECK_THAT(errors->text, Catch::Contains(c.keyword));
@@ -211,16 +207,14 @@ TEST_CASE("writeFld refuses what the format cannot hold", "[io][fld]") {
 }
 
 TEST_CASE("FldReader reads the course's headsq.fld", "[io][fld][data]") {
-  const std::string path = "/work/shared/data/fld/headsq.fld";
+  const std::string path = std::string(VOXLAB_SHARED_DATA) + "/fld/headsq.fld";
   if (!fs::exists(path)) {
     WARN("skipped: " << path << " is absent");
     return;
   }
   vtkNew<voxlab::FldReader> reader;
   vtkNew<ErrorSink> errors;
-  errors->watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
+  voxlab::test::readQuietly(reader.GetPointer(), errors.GetPointer(), path);
   INFO(errors->text);
   REQUIRE(reader->GetErrorCode() == vtkErrorCode::NoError);
   int dims[3];

@@ -317,9 +317,7 @@ TEST_CASE("Inv3Reader maps numpy dtypes", "[io][inv3]") {
                     {"p/matrix.dat", data[which]}});
   vtkNew<voxlab::Inv3Reader> reader;
   vtkNew<ErrorSink> errors;
-  errors->watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
+  voxlab::test::readQuietly(reader.GetPointer(), errors.GetPointer(), path);
   INFO(dtypes[which] << ": " << errors->text);
   REQUIRE(reader->GetErrorCode() == vtkErrorCode::NoError);
   CHECK(reader->GetOutput()->GetScalarType() == types[which]);
@@ -391,9 +389,7 @@ TEST_CASE("Inv3Reader reads InVesalius' Cranium example", "[io][inv3][data]") {
   }
   vtkNew<voxlab::Inv3Reader> reader;
   vtkNew<ErrorSink> errors;
-  errors->watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
+  voxlab::test::readQuietly(reader.GetPointer(), errors.GetPointer(), path);
   INFO(errors->text);
   REQUIRE(reader->GetErrorCode() == vtkErrorCode::NoError);
   CHECK(reader->GetModality() == "CT");
