@@ -5,8 +5,13 @@
 // ray stays inside 729 voxels for up to 8 cells. Costs (9/8)^3 = 1.42 times the memory.
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/Sampler.h"
 #include "core/Volume.h"
@@ -88,6 +93,32 @@ template <typename T> struct BrickedSampler {
     constexpr int dy = BrickedVolume<T>::kEdge, dz = dy * dy;
     const T* p = b->cell(c.i, c.j, c.k);
     const float fx = c.fx, fy = c.fy, fz = c.fz;
+#if defined(__SSE2__)
+    if constexpr (sizeof(T) == 2) {
+      // 16-bit data: the four x-pairs of corners are four 32-bit loads; one shift pair splits
+      // them into the x = 0 and x = 1 corners and the four x-lerps run as one vector lerp. The
+      // same operations in the same order as below, so the same bits.
+      auto pair = [](const T* q) {
+        std::int32_t v;
+        std::memcpy(&v, q, sizeof v);
+        return v;
+      };
+      const __m128i w = _mm_set_epi32(pair(p + dz + dy), pair(p + dz), pair(p + dy), pair(p));
+      __m128i lo, hi; // lanes: (y, z) = (0,0), (1,0), (0,1), (1,1)
+      if constexpr (std::is_signed_v<T>) {
+        lo = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
+        hi = _mm_srai_epi32(w, 16);
+      } else {
+        lo = _mm_and_si128(w, _mm_set1_epi32(0xFFFF));
+        hi = _mm_srli_epi32(w, 16);
+      }
+      const __m128 a = _mm_cvtepi32_ps(lo), d = _mm_sub_ps(_mm_cvtepi32_ps(hi), a);
+      alignas(16) float x[4];
+      _mm_store_ps(x, _mm_add_ps(a, _mm_mul_ps(_mm_set1_ps(fx), d)));
+      const float c0 = x[0] + fy * (x[1] - x[0]), c1 = x[2] + fy * (x[3] - x[2]);
+      return c0 + fz * (c1 - c0);
+    }
+#endif
     const float c000 = static_cast<float>(p[0]), c100 = static_cast<float>(p[1]);
     const float c010 = static_cast<float>(p[dy]), c110 = static_cast<float>(p[dy + 1]);
     const float c001 = static_cast<float>(p[dz]), c101 = static_cast<float>(p[dz + 1]);

@@ -293,6 +293,7 @@ void projectionSegment(const void* sp, const FrameContext& f, const SideContext&
   const long long kLast = t1 - (t0 + static_cast<double>(n) * dt) > 1e-9 * dt ? n + 1 : n;
   float best = Max ? -INFINITY : INFINITY;
   bool any = false;
+  const double invDt = 1.0 / dt;
   const Vec3 base = ray.at(t0), stride = ray.direction * dt;
   const BrickGrid* fine = sc.skip ? f.bricks : nullptr;
   auto take = [&](long long k) __attribute__((always_inline)) {
@@ -330,9 +331,11 @@ void projectionSegment(const void* sp, const FrameContext& f, const SideContext&
         overflow = true;
         return false;
       }
-      // Samples at t0 + k dt within [ta, tb], one extra on each side to absorb rounding.
-      const long long k0 = std::max(0LL, static_cast<long long>(std::floor((ta - t0) / dt)) - 1);
-      const long long k1 = tb >= t1 ? kLast : std::min(kLast, static_cast<long long>(std::ceil((tb - t0) / dt)) + 1);
+      // Samples at t0 + k dt within [ta, tb], widened by a millionth of a step so rounding
+      // cannot drop one that sits on a face (such a sample lies on both bricks' shared voxels,
+      // so either range bounds it).
+      const long long k0 = std::max(0LL, static_cast<long long>(std::ceil((ta - t0) * invDt - 1e-6)));
+      const long long k1 = tb >= t1 ? kLast : std::min(kLast, static_cast<long long>(std::floor((tb - t0) * invDt + 1e-6)));
       spans[count++] = {Max ? g.maximum(b) : g.minimum(b), k0, k1};
       return true;
     });
@@ -341,12 +344,14 @@ void projectionSegment(const void* sp, const FrameContext& f, const SideContext&
   if (count == 0) {
     for (long long k = 0; k <= kLast; ++k) take(k);
   } else {
-    std::sort(spans, spans + count, [](const Span& a, const Span& b) {
-      return Max ? a.bound > b.bound : a.bound < b.bound;
-    });
-    for (int i = 0; i < count; ++i) {
-      if (any && (Max ? spans[i].bound <= best : spans[i].bound >= best)) break;
-      for (long long k = spans[i].k0; k <= spans[i].k1; ++k) take(k);
+    // Most promising first; a heap, since the walk usually stops after a few of them.
+    auto later = [](const Span& a, const Span& b) { return Max ? a.bound < b.bound : a.bound > b.bound; };
+    std::make_heap(spans, spans + count, later);
+    for (int left = count; left > 0; --left) {
+      const Span& top = spans[0];
+      if (any && (Max ? top.bound <= best : top.bound >= best)) break;
+      for (long long k = top.k0; k <= top.k1; ++k) take(k);
+      std::pop_heap(spans, spans + left, later);
     }
   }
   if (!any) return;
