@@ -164,7 +164,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
     else if (f == "--mode") mode(f, left.mode);
     else if (f == "--right-mode") { mode(f, right.mode); rightModeGiven = true; }
     else if (f == "--back-mode") mode(f, left.backMode);
-    else if (f == "--iso" && a.number(f, n)) left.isoValue = static_cast<float>(n);
+    else if (f == "--iso" && a.number(f, n)) left.front.isoValue = left.back.isoValue = static_cast<float>(n);
     else if (f == "--step" && a.number(f, n)) {
       if (n <= 0) return fail("--step must be positive");
       left.sampleDistance = n;

@@ -48,6 +48,7 @@ OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* p
   scene.setLayout(twoSides ? ViewLayout::SideBySide : ViewLayout::Single);
   scene.setShowLabels(request.labels && twoSides);
   scene.setProperty(property);
+  if (request.rightProperty) scene.setProperty(Side::Right, request.rightProperty);
   scene.setInput(volume.image);
   if (request.camera) {
     scene.camera()->DeepCopy(request.camera);

@@ -29,6 +29,7 @@ struct OffscreenRequest {
   int timedFrames = 3;         // frames after the first, timed for the median
   bool labels = true;
   Technique technique[2]; // left, right
+  vtkVolumeProperty* rightProperty = nullptr; // null: the right side renders with `property` too
 };
 
 struct OffscreenResult {

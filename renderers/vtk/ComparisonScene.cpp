@@ -91,6 +91,15 @@ void ComparisonScene::setProperty(vtkVolumeProperty* property) {
 
 vtkVolumeProperty* ComparisonScene::property() const { return property_; }
 
+void ComparisonScene::setProperty(Side side, vtkVolumeProperty* property) {
+  if (side == Side::Left) property_ = property;
+  sides_[index(side)].volume->SetProperty(property);
+}
+
+vtkVolumeProperty* ComparisonScene::property(Side side) const {
+  return sides_[index(side)].volume->GetProperty();
+}
+
 bool ComparisonScene::setMapper(Side which, const std::string& mapperId) {
   const MapperEntry* entry = findMapper(mapperId);
   if (!entry) {

@@ -36,8 +36,10 @@ public:
 
   void setInput(vtkImageData* image);
   vtkImageData* input() const;
-  void setProperty(vtkVolumeProperty* property);
+  void setProperty(vtkVolumeProperty* property); // both sides
+  void setProperty(Side side, vtkVolumeProperty* property);
   vtkVolumeProperty* property() const;
+  vtkVolumeProperty* property(Side side) const;
 
   // Returns false (and changes nothing) for an id the catalogue does not know.
   bool setMapper(Side side, const std::string& mapperId);

@@ -60,6 +60,12 @@ float autoIsoValue(vtkVolumeProperty* p, double lo, double hi) {
   return static_cast<float>(0.5 * (lo + hi));
 }
 
+Rgb colorAt(vtkVolumeProperty* p, double value) {
+  double rgb[3];
+  p->GetRGBTransferFunction(0)->GetColor(value, rgb);
+  return {static_cast<float>(rgb[0]), static_cast<float>(rgb[1]), static_cast<float>(rgb[2])};
+}
+
 core::ScalarKind kindOf(int vtkType, bool& supported) {
   supported = true;
   switch (vtkType) {
@@ -140,28 +146,35 @@ core::RenderParams RayCastMapper::BuildParams(vtkVolume* vol, bool interactive) 
                         : core::Interpolation::Trilinear;
   p.earlyTerminationAlpha = t.earlyTerminationAlpha;
   p.skipEmptySpace = t.skipEmptySpace;
-  core::SideParams side;
-  side.transfer = tableFrom(prop, range[0], range[1]);
-  side.lighting.shade = prop->GetShade(0) != 0;
-  side.lighting.ambient = static_cast<float>(prop->GetAmbient(0));
-  side.lighting.diffuse = static_cast<float>(prop->GetDiffuse(0));
-  side.lighting.specular = static_cast<float>(prop->GetSpecular(0));
-  side.lighting.specularPower = static_cast<float>(prop->GetSpecularPower(0));
-  const float iso = std::isnan(t.isoValue) ? autoIsoValue(prop, range[0], range[1]) : t.isoValue;
-  side.iso.value = iso;
-  side.iso.refineHit = t.refineIsoHit;
-  double rgb[3];
-  prop->GetRGBTransferFunction(0)->GetColor(iso, rgb);
-  side.iso.r = static_cast<float>(rgb[0]);
-  side.iso.g = static_cast<float>(rgb[1]);
-  side.iso.b = static_cast<float>(rgb[2]);
-  side.levoy.baseIntensity = iso;
-  side.levoy.radius = static_cast<float>(t.levoyRadiusFraction * (range[1] - range[0]));
-  side.levoy.color = {side.iso.r, side.iso.g, side.iso.b, 0.5f};
-  p.front = side;
-  p.front.mode = t.mode;
-  p.back = side;
-  p.back.mode = t.backMode;
+  auto lighting = [](vtkVolumeProperty* q) {
+    core::Lighting l;
+    l.shade = q->GetShade(0) != 0;
+    l.ambient = static_cast<float>(q->GetAmbient(0));
+    l.diffuse = static_cast<float>(q->GetDiffuse(0));
+    l.specular = static_cast<float>(q->GetSpecular(0));
+    l.specularPower = static_cast<float>(q->GetSpecularPower(0));
+    return l;
+  };
+  auto side = [&](vtkVolumeProperty* q, const SideLook& look, core::RenderMode mode) {
+    core::SideParams s;
+    s.mode = mode;
+    s.transfer = tableFrom(q, range[0], range[1]);
+    s.lighting = lighting(q);
+    const float iso = std::isnan(look.isoValue) ? autoIsoValue(q, range[0], range[1]) : look.isoValue;
+    s.iso.value = iso;
+    s.iso.refineHit = t.refineIsoHit;
+    const Rgb isoRgb = look.isoColor ? *look.isoColor : colorAt(q, iso);
+    s.iso.r = isoRgb[0];
+    s.iso.g = isoRgb[1];
+    s.iso.b = isoRgb[2];
+    s.levoy.baseIntensity = std::isnan(look.levoyBase) ? iso : look.levoyBase;
+    s.levoy.radius = static_cast<float>(look.levoyRadiusFraction * (range[1] - range[0]));
+    const Rgb levoyRgb = look.levoyColor ? *look.levoyColor : colorAt(q, s.levoy.baseIntensity);
+    s.levoy.color = {levoyRgb[0], levoyRgb[1], levoyRgb[2], look.levoyOpacity};
+    return s;
+  };
+  p.front = side(prop, t.front, t.mode);
+  p.back = side(t.backProperty ? t.backProperty.Get() : prop, t.back, t.backMode);
   p.plane.enabled = t.cutPlane;
   p.plane.point = {t.planePoint[0], t.planePoint[1], t.planePoint[2]};
   p.plane.normal = {t.planeNormal[0], t.planeNormal[1], t.planeNormal[2]};
@@ -250,12 +263,19 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   const int tilesX = (iw + kTile - 1) / kTile, tilesY = (ih + kTile - 1) / kTile;
   const core::RayCaster& caster = *this->Caster;
   unsigned char* image = this->Image.data();
-  vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType t = b; t < e; ++t) {
-      const int tx = static_cast<int>(t % tilesX) * kTile, ty = static_cast<int>(t / tilesX) * kTile;
-      caster.renderTile(tx, ty, std::min(iw, tx + kTile), std::min(ih, ty + kTile), image, iw);
-    }
-  });
+  auto castTiles = [&] {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType t = b; t < e; ++t) {
+        const int tx = static_cast<int>(t % tilesX) * kTile, ty = static_cast<int>(t / tilesX) * kTile;
+        caster.renderTile(tx, ty, std::min(iw, tx + kTile), std::min(ih, ty + kTile), image, iw);
+      }
+    });
+  };
+  if (this->TechniqueSettings.threads > 0) {
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{this->TechniqueSettings.threads}, castTiles);
+  } else {
+    castTiles();
+  }
 
   int memory[2] = {iw, ih}, viewport[2] = {vw, vh}, inUse[2] = {iw, ih}, imageOrigin[2] = {x0, y0};
   const float depth = allInFront ? static_cast<float>(std::clamp(nearestDepth, 0.0, 1.0)) : -1.0f;
@@ -308,10 +328,11 @@ void RayCastMapper::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   const Technique& t = this->TechniqueSettings;
   os << indent << "Mode: " << core::modeName(t.mode) << "\n"
-     << indent << "IsoValue: " << t.isoValue << (std::isnan(t.isoValue) ? " (auto)" : "") << "\n"
+     << indent << "IsoValue: " << t.front.isoValue << (std::isnan(t.front.isoValue) ? " (auto)" : "") << "\n"
      << indent << "SampleDistance: " << t.sampleDistance << (t.sampleDistance > 0 ? "" : " (auto)") << "\n"
      << indent << "InteractiveAdjust: " << t.interactiveAdjust << " (image x" << t.interactiveImageFactor
      << ", step x" << t.interactiveStepFactor << ")\n"
+     << indent << "Threads: " << t.threads << (t.threads > 0 ? "" : " (all)") << "\n"
      << indent << "CutPlane: " << (t.cutPlane ? "on" : "off") << "\n"
      << indent << "LastRenderMs: " << this->LastRenderMs << "\n";
 }

@@ -1,9 +1,14 @@
 #pragma once
-// How one side of the view renders, beyond the shared vtkVolumeProperty: the mode and its
-// parameters. Our mapper honours all of it; VTK's mappers get their nearest equivalent (blend
-// mode and sample distance) and ignore the rest.
+// How one side of the view renders, beyond its vtkVolumeProperty: the mode and its parameters.
+// Our mapper honours all of it; VTK's mappers get their nearest equivalent (blend mode and
+// sample distance) and ignore the rest.
+#include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
+
+#include <vtkSmartPointer.h>
+#include <vtkVolumeProperty.h>
 
 #include "core/RenderParams.h"
 
@@ -11,22 +16,38 @@ class vtkVolumeMapper;
 
 namespace voxlab {
 
+using Rgb = std::array<float, 3>;
+
+// What the iso and Levoy modes draw on one side of the cutting plane. The defaults derive
+// everything from that side's transfer function.
+struct SideLook {
+  float isoValue = std::numeric_limits<float>::quiet_NaN(); // NaN: where opacity reaches half its peak
+  std::optional<Rgb> isoColor;   // empty: the transfer function's colour at the iso value
+  float levoyBase = std::numeric_limits<float>::quiet_NaN(); // apex intensity; NaN: the iso value
+  float levoyRadiusFraction = 0.05f; // of the value range
+  std::optional<Rgb> levoyColor; // empty: the transfer function's colour at the apex
+  float levoyOpacity = 0.5f;     // at the apex, per unit distance
+};
+
 struct Technique {
   core::RenderMode mode = core::RenderMode::Composite;
-  float isoValue = std::numeric_limits<float>::quiet_NaN(); // NaN: where opacity reaches half its peak
+  SideLook front;
   bool refineIsoHit = true;
-  float levoyRadiusFraction = 0.05f; // of the value range
   double sampleDistance = 0.0;       // world units; 0: half the smallest voxel spacing
   bool interactiveAdjust = true;     // coarser image and step while the camera moves
   int interactiveImageFactor = 2;
   double interactiveStepFactor = 2.0;
   float earlyTerminationAlpha = 0.99f;
   bool skipEmptySpace = true;
-  // Cutting plane (our mapper only): the side the normal points to keeps `mode`.
+  int threads = 0; // our mapper's worker threads; 0: all cores
+  // Cutting plane (our mapper only): the side the normal points to keeps `mode` and `front`.
   bool cutPlane = false;
   double planePoint[3] = {0, 0, 0};  // world
   double planeNormal[3] = {0, 0, 1};
   core::RenderMode backMode = core::RenderMode::Composite;
+  SideLook back;
+  // Colour, opacity and shading behind the plane; null: the volume's own property.
+  vtkSmartPointer<vtkVolumeProperty> backProperty;
 };
 
 // Applies what a mapper understands of the technique. Returns false when the mapper has no
