@@ -9,6 +9,10 @@ add_library(voxlab_app STATIC
   Document.cpp
   OffscreenRender.cpp
   SampleVolumes.cpp
+  SceneSetup.cpp
+  Session.cpp
+  SideSettings.cpp
+  TransferFunction.cpp
   TransferPreset.cpp
   VolumeFormat.cpp
   VolumeInfo.cpp

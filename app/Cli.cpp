@@ -2,6 +2,8 @@
 
 #include "OffscreenRender.h"
 #include "SampleVolumes.h"
+#include "SceneSetup.h"
+#include "Session.h"
 #include "TransferPreset.h"
 #include "VolumeLoader.h"
 #include "vtk/MapperCatalog.h"
@@ -10,6 +12,7 @@
 #include <vtkTimerLog.h>
 #include <vtkVolumeProperty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -88,6 +91,43 @@ int fail(const std::string& message) {
   return 2;
 }
 
+// `render --session FILE --out PNG [--size WxH]`: everything else comes from the session.
+int renderSessionCommand(const std::vector<std::string>& args) {
+  std::string sessionPath, out;
+  int width = 800, height = 600;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& f = args[i];
+    if (i + 1 >= args.size()) return fail(f + " needs a value (with --session only --out and --size apply)");
+    const std::string& v = args[++i];
+    if (f == "--session") sessionPath = v;
+    else if (f == "--out") out = v;
+    else if (f == "--size") {
+      if (!parseSize(v, width, height)) return fail("--size needs WxH, got '" + v + "'");
+    } else return fail("with --session only --out and --size apply, not '" + f + "'");
+  }
+  if (out.empty()) return fail("--out FILE.png is required");
+  Session session;
+  QString error;
+  if (!loadSession(QString::fromStdString(sessionPath), session, error)) return fail(error.toStdString());
+  LoadOptions options;
+  options.modalityHint = session.modality;
+  options.dicomSeries = session.dicomSeries;
+  LoadResult loaded = loadVolume(session.source, options);
+  if (!loaded.ok) return fail("the session's volume: " + loaded.error);
+  OffscreenResult r = renderSession(session, loaded.volume, width, height);
+  if (!r.ok) return fail(r.error);
+  std::string writeError;
+  if (!writePng(r.image, out, writeError)) return fail(writeError);
+  std::printf("session %s: %s, left %s (%s) %.1f ms", sessionPath.c_str(), session.source.c_str(),
+              session.sides[0].mapper.c_str(), core::modeName(session.sides[0].mode), r.firstFrameMs[0]);
+  if (session.sideBySide) {
+    std::printf(", right %s (%s) %.1f ms", session.sides[1].mapper.c_str(), core::modeName(session.sides[1].mode),
+                r.firstFrameMs[1]);
+  }
+  std::printf("\nwrote %s\n", out.c_str());
+  return 0;
+}
+
 } // namespace
 
 std::string usageText() {
@@ -97,6 +137,8 @@ std::string usageText() {
          "      [--single] [--preset NAME]\n"
          "      [--screenshot OUT.png]           render once, save the window, quit\n"
          "  voxlab info FILE|FOLDER               print dimensions, spacing, range\n"
+         "  voxlab render --session FILE.json --out FILE.png [--size WxH]\n"
+         "      renders a saved session (File > Save Session) as the window showed it\n"
          "  voxlab render [--input FILE] --mapper NAME [--right NAME] [--preset NAME]\n"
          "      [--size WxH] [--azimuth DEG] [--elevation DEG] [--zoom F]\n"
          "      [--frames N] [--series K] --out FILE.png\n"
@@ -126,6 +168,7 @@ int runInfoCommand(const std::vector<std::string>& args) {
 }
 
 int runRenderCommand(const std::vector<std::string>& args) {
+  if (std::find(args.begin(), args.end(), "--session") != args.end()) return renderSessionCommand(args);
   std::string input, preset, out, interpolation;
   OffscreenRequest req;
   req.leftMapper.clear();

@@ -1,6 +1,10 @@
 #include "TransferPreset.h"
 
+#include <QDir>
 #include <QFile>
+#include <QRegularExpression>
+#include <QSaveFile>
+#include <QStandardPaths>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -75,7 +79,10 @@ bool parsePreset(const QByteArray& json, TransferPreset& preset, QString& error)
     error = "a preset must be a JSON object";
     return false;
   }
-  const QJsonObject o = doc.object();
+  return parsePresetObject(doc.object(), preset, error);
+}
+
+bool parsePresetObject(const QJsonObject& o, TransferPreset& preset, QString& error) {
   TransferPreset p;
   p.id = o.value("id").toString().toStdString();
   p.name = o.value("name").toString().toStdString();
@@ -118,15 +125,58 @@ bool parsePreset(const QByteArray& json, TransferPreset& preset, QString& error)
     return false;
   }
   p.linearInterpolation = interp == "linear";
+  const QJsonValue tv = o.value("technique");
+  if (!tv.isUndefined()) {
+    const QJsonObject t = tv.toObject();
+    if (t.contains("mode")) {
+      core::RenderMode m;
+      if (!core::parseMode(t.value("mode").toString().toStdString(), m)) {
+        error = "\"technique.mode\" must be one of slicer, mip, minip, composite, iso, levoy";
+        return false;
+      }
+      p.mode = m;
+    }
+    p.stepVoxels = t.value("stepVoxels").toDouble(0.0);
+    if (p.stepVoxels < 0.0) {
+      error = "\"technique.stepVoxels\" must not be negative";
+      return false;
+    }
+    if (t.contains("interactive")) p.interactive = t.value("interactive").toBool(true);
+  }
   preset = std::move(p);
   return true;
+}
+
+QJsonObject presetToJson(const TransferPreset& p) {
+  QJsonObject o;
+  o["id"] = QString::fromStdString(p.id);
+  o["name"] = QString::fromStdString(p.name);
+  o["description"] = QString::fromStdString(p.description);
+  o["modality"] = QString::fromStdString(p.modality);
+  o["range"] = p.range == PresetRange::Absolute ? "absolute" : "relative";
+  QJsonArray color, opacity, gradient;
+  for (const auto& c : p.color) color.append(QJsonArray{c.x, c.r, c.g, c.b});
+  for (const auto& a : p.opacity) opacity.append(QJsonArray{a.x, a.a});
+  for (const auto& a : p.gradientOpacity) gradient.append(QJsonArray{a.x, a.a});
+  o["color"] = color;
+  o["opacity"] = opacity;
+  if (!gradient.isEmpty()) o["gradientOpacity"] = gradient;
+  o["shading"] = QJsonObject{{"enabled", p.shade}, {"ambient", p.ambient}, {"diffuse", p.diffuse},
+                             {"specular", p.specular}, {"specularPower", p.specularPower}};
+  o["interpolation"] = p.linearInterpolation ? "linear" : "nearest";
+  QJsonObject t;
+  if (p.mode) t["mode"] = core::modeName(*p.mode);
+  if (p.stepVoxels > 0) t["stepVoxels"] = p.stepVoxels;
+  if (p.interactive) t["interactive"] = *p.interactive;
+  if (!t.isEmpty()) o["technique"] = t;
+  return o;
 }
 
 const std::vector<TransferPreset>& builtinPresets() {
   static const std::vector<TransferPreset> presets = [] {
     initPresetResources();
     std::vector<TransferPreset> list;
-    for (const char* id : {"ct-skin-bone", "ct-bone", "ct-soft-tissue", "mri", "grey-ramp"}) {
+    for (const char* id : {"ct-skin-bone", "ct-bone", "ct-soft-tissue", "mri", "grey-ramp", "ct-mip"}) {
       QFile f(QString(":/presets/%1.json").arg(id));
       TransferPreset p;
       QString error;
@@ -155,6 +205,57 @@ std::string presetIdList() {
     s += (s.empty() ? "" : ", ") + p.id;
   }
   return s;
+}
+
+QString userPresetDir() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/presets";
+}
+
+std::vector<TransferPreset> userPresets() {
+  std::vector<TransferPreset> list;
+  const QDir dir(userPresetDir());
+  for (const QString& name : dir.entryList({"*.json"}, QDir::Files)) {
+    QFile f(dir.filePath(name));
+    TransferPreset p;
+    QString error;
+    if (f.open(QIODevice::ReadOnly) && parsePreset(f.readAll(), p, error) && !findPreset(p.id)) {
+      list.push_back(std::move(p));
+    }
+  }
+  std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  return list;
+}
+
+bool saveUserPreset(const TransferPreset& preset, QString& error) {
+  static const QRegularExpression fileSafe("^[A-Za-z0-9_-]+$");
+  const QString id = QString::fromStdString(preset.id);
+  if (!fileSafe.match(id).hasMatch()) {
+    error = QString("a preset id may hold only letters, digits, '-' and '_' (got \"%1\")").arg(id);
+    return false;
+  }
+  if (findPreset(preset.id)) {
+    error = QString("\"%1\" is a built-in preset; choose another id").arg(id);
+    return false;
+  }
+  if (!QDir().mkpath(userPresetDir())) {
+    error = "cannot create " + userPresetDir();
+    return false;
+  }
+  QSaveFile f(userPresetDir() + "/" + id + ".json");
+  if (!f.open(QIODevice::WriteOnly) ||
+      f.write(QJsonDocument(presetToJson(preset)).toJson()) < 0 || !f.commit()) {
+    error = "cannot write " + f.fileName() + ": " + f.errorString();
+    return false;
+  }
+  return true;
+}
+
+std::optional<TransferPreset> lookupPreset(const std::string& id) {
+  if (const TransferPreset* p = findPreset(id)) return *p;
+  for (auto& p : userPresets()) {
+    if (p.id == id) return std::move(p);
+  }
+  return std::nullopt;
 }
 
 const TransferPreset& defaultPresetFor(const std::string& modality, double minValue) {

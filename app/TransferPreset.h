@@ -1,10 +1,15 @@
 #pragma once
 // Transfer-function presets: colour, opacity (and optional gradient opacity) control points plus
-// shading, stored as JSON. Built-ins ship in data/presets and are compiled in as Qt resources.
+// shading, and optionally the technique (mode and quality), stored as JSON. Built-ins ship in
+// data/presets and are compiled in as Qt resources; user presets live in the app data folder.
+#include <QJsonObject>
 #include <QString>
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/RenderParams.h"
 
 class vtkVolumeProperty;
 
@@ -33,15 +38,31 @@ struct TransferPreset {
   bool shade = false;
   double ambient = 0.1, diffuse = 0.7, specular = 0.2, specularPower = 10.0;
   bool linearInterpolation = true;
+  // The technique the preset carries ("technique" in JSON); empty: the view keeps its own.
+  std::optional<core::RenderMode> mode;
+  double stepVoxels = 0.0; // sample step in voxels (smallest spacing); 0: the mapper's default
+  std::optional<bool> interactive; // coarser frames while the camera moves
 };
 
 // Parses one preset; returns false with a reason (naming the bad member) in `error`.
 bool parsePreset(const QByteArray& json, TransferPreset& preset, QString& error);
 
+bool parsePresetObject(const QJsonObject& object, TransferPreset& preset, QString& error);
+// The JSON object parsePresetObject reads back to an equal preset.
+QJsonObject presetToJson(const TransferPreset& preset);
+
 // The built-in presets in a fixed order.
 const std::vector<TransferPreset>& builtinPresets();
 const TransferPreset* findPreset(const std::string& id);
 std::string presetIdList();
+
+// User presets: one JSON file per preset in QStandardPaths::AppDataLocation/presets.
+QString userPresetDir();
+std::vector<TransferPreset> userPresets(); // sorted by name; unreadable files are skipped
+// Writes <dir>/<id>.json atomically; refuses ids of built-ins and ids that are not file names.
+bool saveUserPreset(const TransferPreset& preset, QString& error);
+// A built-in or a user preset by id.
+std::optional<TransferPreset> lookupPreset(const std::string& id);
 
 // The preset a freshly loaded volume gets: by modality, then by value range (CT-like data has
 // air near -1000), else the course's grey ramp.

@@ -30,10 +30,10 @@ voxlab_test(voxlab_io_tests
   SOURCES io/test_fld.cpp io/test_tar_inv3.cpp
   LIBS voxlab_io VTK::IOImage ZLIB::ZLIB LABELS io)
 voxlab_test(voxlab_app_tests
-  SOURCES app/test_loader.cpp app/test_presets.cpp
+  SOURCES app/test_loader.cpp app/test_presets.cpp app/test_transfer_function.cpp app/test_session.cpp
   LIBS voxlab_app LABELS app)
 voxlab_test(voxlab_render_tests
-  SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp
+  SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
   LIBS voxlab_app LABELS "gl")
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp
@@ -58,3 +58,7 @@ set_tests_properties(cli.viewer.no_display PROPERTIES
   PASS_REGULAR_EXPRESSION "screenshot saved: voxlab-screenshot.png" TIMEOUT 120 LABELS gl)
 add_test(NAME cli.render.bad_mapper COMMAND voxlab render --input generated:ramp:8 --mapper nope --out x.png)
 set_tests_properties(cli.render.bad_mapper PROPERTIES WILL_FAIL TRUE)
+# A broken session file: a clear error and a failing exit code, never a crash.
+add_test(NAME cli.render.session_broken
+  COMMAND voxlab render --session ${PROJECT_SOURCE_DIR}/README.md --out ${CMAKE_CURRENT_BINARY_DIR}/output/never.png)
+set_tests_properties(cli.render.session_broken PROPERTIES WILL_FAIL TRUE)

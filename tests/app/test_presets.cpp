@@ -13,8 +13,8 @@ using Catch::Matchers::WithinAbs;
 
 TEST_CASE("every built-in preset parses", "[app][presets]") {
   const auto& presets = builtinPresets();
-  REQUIRE(presets.size() == 5);
-  for (const char* id : {"ct-skin-bone", "ct-bone", "ct-soft-tissue", "mri", "grey-ramp"}) {
+  REQUIRE(presets.size() == 6);
+  for (const char* id : {"ct-skin-bone", "ct-bone", "ct-soft-tissue", "mri", "grey-ramp", "ct-mip"}) {
     INFO(id);
     const TransferPreset* p = findPreset(id);
     REQUIRE(p != nullptr);
@@ -69,4 +69,37 @@ TEST_CASE("invalid preset JSON is refused with the reason", "[app][presets][erro
   refuse(R"({"id": "a", "name": "A", "color": [[0, 0, 0]], "opacity": [[0, 0]]})", "needs 4 numbers");
   refuse(R"({"id": "a", "name": "A", "range": "percent", "color": [[0, 0, 0, 0]], "opacity": [[0, 0]]})",
          "\"range\"");
+}
+
+TEST_CASE("presets carry the technique and round-trip through JSON", "[app][presets]") {
+  const TransferPreset* mip = findPreset("ct-mip");
+  REQUIRE(mip != nullptr);
+  REQUIRE(mip->mode.has_value());
+  CHECK(*mip->mode == core::RenderMode::Mip);
+  CHECK(mip->stepVoxels == 0.5);
+  REQUIRE(findPreset("mri") != nullptr);
+  CHECK(findPreset("mri")->name == "MRI brain");
+  CHECK_FALSE(findPreset("ct-skin-bone")->mode.has_value()); // keeps whatever mode the view has
+
+  for (const auto& original : builtinPresets()) {
+    INFO(original.id);
+    TransferPreset back;
+    QString error;
+    REQUIRE(parsePresetObject(presetToJson(original), back, error));
+    CHECK(back.id == original.id);
+    CHECK(back.name == original.name);
+    CHECK(back.color.size() == original.color.size());
+    CHECK(back.opacity.size() == original.opacity.size());
+    CHECK(back.opacity.back().a == original.opacity.back().a);
+    CHECK(back.color[1].g == original.color[1].g);
+    CHECK(back.shade == original.shade);
+    CHECK(back.specular == original.specular);
+    CHECK(back.mode == original.mode);
+    CHECK(back.stepVoxels == original.stepVoxels);
+  }
+  TransferPreset p;
+  QString error;
+  CHECK_FALSE(parsePreset(R"({"id": "a", "name": "A", "color": [[0, 0, 0, 0]], "opacity": [[0, 0]],
+                              "technique": {"mode": "raytrace"}})", p, error));
+  CHECK_THAT(error.toStdString(), Contains("technique.mode"));
 }
