@@ -31,6 +31,7 @@ public:
   std::size_t fineIndex(int ci, int cj, int ck) const { // of the block holding cell (ci, cj, ck)
     return (static_cast<std::size_t>(ck / kFine) * fy_ + cj / kFine) * fx_ + ci / kFine;
   }
+  std::size_t fineCount() const { return fineLo_.size(); }
   float fineMinimum(std::size_t b) const { return fineLo_[b]; }
   float fineMaximum(std::size_t b) const { return fineHi_[b]; }
 

@@ -33,6 +33,11 @@ struct FrameContext {
   const GradientVolume* gradients = nullptr;
   const BrickGrid* bricks = nullptr;
   Mat3 normalFromIndex;
+  float normalFromIndexF[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}; // the same in float, for the sample loop
+  void setNormalFromIndex(const Mat3& m) {
+    normalFromIndex = m;
+    for (int i = 0; i < 9; ++i) normalFromIndexF[i] = static_cast<float>(m.m[i]);
+  }
   double step = 1.0;
   double unitDistance = 1.0;
   float earlyTerminationAlpha = 0.99f;
@@ -45,6 +50,7 @@ struct SideContext {
   const SideParams* params = nullptr;
   TransferTable stepTable;           // opacity per sample step
   std::vector<std::uint8_t> visible; // per brick: can this side see anything in it
+  std::vector<std::uint8_t> fineVisible; // the same per 4^3-cell block of BrickGrid's fine level
   bool skip = false;
   float maxGradient = 0.0f;
   std::vector<float> levoyStepAlpha; // opacity-per-unit -> opacity-per-step, 0..1 in kLevoyLut
@@ -75,8 +81,12 @@ template <class S, bool Shade>
                                          const Ray& ray, const Cell& cell, Rgb c) {
   if constexpr (Shade) {
     const Gradient gi = gradientAt(*f.gradients, s, cell);
-    const Vec3 n = f.normalFromIndex * Vec3{gi.x, gi.y, gi.z};
-    return sc.shader.shade(n, ray.worldDirection * -1.0, c); // headlight: light at the camera
+    const float* m = f.normalFromIndexF;
+    const float n[3] = {m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, m[3] * gi.x + m[4] * gi.y + m[5] * gi.z,
+                        m[6] * gi.x + m[7] * gi.y + m[8] * gi.z};
+    const float toEye[3] = {static_cast<float>(-ray.worldDirection.x), static_cast<float>(-ray.worldDirection.y),
+                            static_cast<float>(-ray.worldDirection.z)};
+    return sc.shader.shade(n, toEye, c); // headlight: light at the camera
   } else {
     (void)s, (void)f, (void)sc, (void)ray, (void)cell;
     return c;
@@ -85,7 +95,10 @@ template <class S, bool Shade>
 
 template <class S> float worldGradient(const S& s, const FrameContext& f, const Cell& cell) {
   const Gradient gi = gradientAt(*f.gradients, s, cell);
-  return static_cast<float>(length(f.normalFromIndex * Vec3{gi.x, gi.y, gi.z}));
+  const float* m = f.normalFromIndexF;
+  const float x = m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, y = m[3] * gi.x + m[4] * gi.y + m[5] * gi.z;
+  const float z = m[6] * gi.x + m[7] * gi.y + m[8] * gi.z;
+  return std::sqrt(x * x + y * y + z * z);
 }
 
 // 1 / direction per axis, infinite where the ray does not move: computed once per segment so
@@ -211,10 +224,25 @@ template <class S, bool Shade, class Classify>
 [[gnu::always_inline]] inline void compositeMarch(const S& s, const FrameContext& f, const SideContext& sc,
                                                   const Ray& ray, const detail::MidpointGrid& grid,
                                                   double t0, double t1, Accum& acc, Classify&& classify) {
+  const std::uint8_t* fineVisible = sc.skip && !sc.fineVisible.empty() ? sc.fineVisible.data() : nullptr;
+  // Sample k < n sits at o + k d: float is plenty (1e-5 voxel at 500 voxels) and saves the
+  // conversions; the shorter last interval's sample is placed in double.
+  const Vec3 o = ray.at(grid.at(0)), d = ray.direction * grid.dt;
+  const float ox = static_cast<float>(o.x), oy = static_cast<float>(o.y), oz = static_cast<float>(o.z);
+  const float dx = static_cast<float>(d.x), dy = static_cast<float>(d.y), dz = static_cast<float>(d.z);
   auto march = [&](long long kb, long long ke) __attribute__((always_inline)) {
     for (long long k = kb; k < ke; ++k) {
-      const Vec3 p = ray.at(grid.at(k));
-      const Cell cell = s.locate(p.x, p.y, p.z);
+      Cell cell;
+      if (k < grid.n) {
+        const float kf = static_cast<float>(k);
+        cell = s.locate(ox + kf * dx, oy + kf * dy, oz + kf * dz);
+      } else {
+        const Vec3 p = ray.at(grid.at(k));
+        cell = s.locate(p.x, p.y, p.z);
+      }
+      if constexpr (detail::IsBricked<S>::value) { // a cell in an invisible 4^3 block adds nothing
+        if (fineVisible && !fineVisible[f.bricks->fineIndex(cell.i, cell.j, cell.k)]) continue;
+      }
       const float v = s.value(cell);
       if constexpr (S::kMayBeNaN) {
         if (std::isnan(v)) continue; // NaN voxels are transparent

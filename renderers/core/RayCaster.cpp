@@ -137,20 +137,23 @@ void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePla
   if (!ctx.skip || p.mode == RenderMode::Mip || p.mode == RenderMode::MinIp) {
     return; // projections test the brick range against the running extreme instead
   }
+  auto canSee = [&](float lo, float hi) {
+    switch (p.mode) {
+    case RenderMode::Composite: return ctx.stepTable.maxOpacity(lo, hi) > 0.0f;
+    case RenderMode::Isosurface: return lo <= p.iso.value && p.iso.value <= hi;
+    case RenderMode::Levoy:
+      return p.levoy.color.a > 0.0f && lo <= p.levoy.baseIntensity + p.levoy.radius &&
+             hi >= p.levoy.baseIntensity - p.levoy.radius;
+    default: return true;
+    }
+  };
   ctx.visible.resize(bricks_.count());
   for (std::size_t b = 0; b < bricks_.count(); ++b) {
-    const float lo = bricks_.minimum(b), hi = bricks_.maximum(b);
-    bool v = true;
-    switch (p.mode) {
-    case RenderMode::Composite: v = ctx.stepTable.maxOpacity(lo, hi) > 0.0f; break;
-    case RenderMode::Isosurface: v = lo <= p.iso.value && p.iso.value <= hi; break;
-    case RenderMode::Levoy:
-      v = p.levoy.color.a > 0.0f && lo <= p.levoy.baseIntensity + p.levoy.radius &&
-          hi >= p.levoy.baseIntensity - p.levoy.radius;
-      break;
-    default: break;
-    }
-    ctx.visible[b] = v ? 1 : 0;
+    ctx.visible[b] = canSee(bricks_.minimum(b), bricks_.maximum(b)) ? 1 : 0;
+  }
+  ctx.fineVisible.resize(bricks_.fineCount());
+  for (std::size_t b = 0; b < bricks_.fineCount(); ++b) {
+    ctx.fineVisible[b] = canSee(bricks_.fineMinimum(b), bricks_.fineMaximum(b)) ? 1 : 0;
   }
 }
 
@@ -177,7 +180,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   frame_ = FrameContext{};
   frame_.gradients = gradientsValid_ ? &gradients_ : nullptr;
   frame_.bricks = bricksValid_ ? &bricks_ : nullptr;
-  frame_.normalFromIndex = geometry.normalFromIndex;
+  frame_.setNormalFromIndex(geometry.normalFromIndex);
   frame_.step = params_.step;
   frame_.unitDistance = params_.unitDistance;
   frame_.earlyTerminationAlpha = params_.earlyTerminationAlpha;

@@ -57,12 +57,21 @@ struct HeadlightShader {
     return table[i] + (x - static_cast<float>(i)) * (table[i + 1] - table[i]);
   }
   [[gnu::always_inline]] inline Rgb shade(Vec3 normal, Vec3 toEye, Rgb c) const {
-    const double len2 = dot(normal, normal);
+    const float n[3] = {static_cast<float>(normal.x), static_cast<float>(normal.y), static_cast<float>(normal.z)};
+    const float e[3] = {static_cast<float>(toEye.x), static_cast<float>(toEye.y), static_cast<float>(toEye.z)};
+    return shade(n, e, c);
+  }
+  // Float version for the sample loops.
+  [[gnu::always_inline]] inline Rgb shade(const float normal[3], const float toEye[3], Rgb c) const {
+    const float len2 = normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2];
     float diffuse = 1.0f, spec = 0.0f;
-    if (len2 > kFlatGradient * kFlatGradient) {
-      const float ndotl = static_cast<float>(std::fabs(dot(normal, toEye)) / std::sqrt(len2)); // two-sided
+    constexpr float kFlat2 = static_cast<float>(kFlatGradient * kFlatGradient);
+    if (len2 > kFlat2) {
+      const float ndote = normal[0] * toEye[0] + normal[1] * toEye[1] + normal[2] * toEye[2];
+      float ndotl = std::fabs(ndote) / std::sqrt(len2); // two-sided
+      ndotl = ndotl < 1.0f ? ndotl : 1.0f;
       diffuse = ndotl;
-      spec = lighting.specular * highlight(ndotl < 1.0f ? ndotl : 1.0f);
+      spec = lighting.specular * highlight(ndotl);
     }
     const float f = lighting.ambient + lighting.diffuse * diffuse;
     return {std::min(1.0f, c.r * f + spec), std::min(1.0f, c.g * f + spec), std::min(1.0f, c.b * f + spec)};
