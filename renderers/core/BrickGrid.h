@@ -29,7 +29,10 @@ public:
   // enough to hug the data, and (a few hundred KB for a CT) small enough to stay in cache.
   static constexpr int kFine = 4;
   std::size_t fineIndex(int ci, int cj, int ck) const { // of the block holding cell (ci, cj, ck)
-    return (static_cast<std::size_t>(ck / kFine) * fy_ + cj / kFine) * fx_ + ci / kFine;
+    // Cells are never negative: unsigned division by the power of two is a plain shift.
+    constexpr unsigned f = kFine;
+    return (static_cast<std::size_t>(static_cast<unsigned>(ck) / f) * fy_ + static_cast<unsigned>(cj) / f) * fx_ +
+           static_cast<unsigned>(ci) / f;
   }
   std::size_t fineCount() const { return fineLo_.size(); }
   float fineMinimum(std::size_t b) const { return fineLo_[b]; }

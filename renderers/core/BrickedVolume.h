@@ -32,6 +32,11 @@ public:
     bx_ = bricks(nx_);
     by_ = bricks(ny_);
     bz_ = bricks(nz_);
+    for (int a = 0; a < 3; ++a) {
+      const int n = a == 0 ? nx_ : (a == 1 ? ny_ : nz_);
+      hi4_[a] = static_cast<float>(n - 1);
+      lastCell4_[a] = n > 1 ? n - 2 : 0;
+    }
     strideY_ = bx_;
     strideZ_ = static_cast<std::int64_t>(bx_) * by_;
     data_.resize(static_cast<std::size_t>(bx_) * by_ * bz_ * kVoxels);
@@ -56,11 +61,16 @@ public:
                                static_cast<std::int64_t>(uj >> 3) * strideY_ + (ui >> 3);
     return data_.data() + brick * kVoxels + ((uk & 7u) * kEdge + (uj & 7u)) * kEdge + (ui & 7u);
   }
+  // Per axis (x, y, z, unused): the largest position and the last cell, for the vector locate.
+  const float* hi4() const { return hi4_; }
+  const std::int32_t* lastCell4() const { return lastCell4_; }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   int nz() const { return nz_; }
 
 private:
+  alignas(16) float hi4_[4] = {0, 0, 0, 0};
+  alignas(16) std::int32_t lastCell4_[4] = {0, 0, 0, 0};
   std::vector<T> data_;
   int nx_ = 0, ny_ = 0, nz_ = 0, bx_ = 0, by_ = 0, bz_ = 0;
   std::int64_t strideY_ = 0, strideZ_ = 0;
@@ -81,9 +91,25 @@ template <typename T> struct BrickedSampler {
   }
   [[gnu::always_inline]] inline Cell locate(float x, float y, float z) const {
     Cell c;
+#if defined(__SSE2__)
+    // cellOf on all three axes at once, with the same results: clamp to [0, n-1] (NaN to 0),
+    // truncate, keep the last cell for p == n-1, fraction p - i.
+    const __m128 p = _mm_min_ps(_mm_max_ps(_mm_set_ps(0.0f, z, y, x), _mm_setzero_ps()), _mm_load_ps(b->hi4()));
+    __m128i i = _mm_cvttps_epi32(p);
+    const __m128i last = _mm_load_si128(reinterpret_cast<const __m128i*>(b->lastCell4()));
+    const __m128i over = _mm_cmpgt_epi32(i, last);
+    i = _mm_or_si128(_mm_and_si128(over, last), _mm_andnot_si128(over, i));
+    alignas(16) std::int32_t iv[4];
+    alignas(16) float fv[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(iv), i);
+    _mm_store_ps(fv, _mm_sub_ps(p, _mm_cvtepi32_ps(i)));
+    c.i = iv[0], c.j = iv[1], c.k = iv[2];
+    c.fx = fv[0], c.fy = fv[1], c.fz = fv[2];
+#else
     cellOf(x, b->nx(), c.i, c.fx);
     cellOf(y, b->ny(), c.j, c.fy);
     cellOf(z, b->nz(), c.k, c.fz);
+#endif
     return c;
   }
   [[gnu::always_inline]] inline float operator()(double x, double y, double z) const {
