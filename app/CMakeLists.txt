@@ -7,6 +7,7 @@ add_library(voxlab_app STATIC
   Cli.cpp
   DicomSeries.cpp
   Document.cpp
+  GradientHistogram.cpp
   OffscreenRender.cpp
   SampleVolumes.cpp
   SceneSetup.cpp

@@ -7,32 +7,85 @@
 
 namespace voxlab {
 
-Document::Document(QObject* parent)
-    : QObject(parent), property_(vtkSmartPointer<vtkVolumeProperty>::New()) {}
+Document::Document(QObject* parent) : QObject(parent) {
+  session_.transfer = {TransferFunction(0.0, 1.0), TransferFunction(0.0, 1.0)};
+  session_.side(1).mapper = "fixedpoint"; // ours against VTK's CPU reference by default
+  rebuild();
+}
 
 Document::~Document() = default;
 
+void Document::rebuild() {
+  VolumeInfo info = volume_.info;
+  if (!hasVolume()) {
+    info.range[0] = 0.0;
+    info.range[1] = 1.0;
+  }
+  buildScene(session_, info, setup_);
+}
+
+void Document::setSession(const Session& session) {
+  session_ = session;
+  rebuild();
+  emit propertyChanged();
+}
+
+void Document::setSide(int side, const SideSettings& settings) {
+  session_.side(side) = settings;
+  rebuild();
+  emit propertyChanged();
+}
+
+void Document::setTransfer(TransferChoice which, const TransferFunction& tf) {
+  session_.tf(which) = tf;
+  rebuild();
+  emit propertyChanged();
+}
+
+void Document::setPlane(const CutPlaneSettings& plane) {
+  session_.plane = plane;
+  rebuild();
+  emit propertyChanged();
+}
+
 void Document::setVolume(LoadedVolume volume, const std::string& presetId) {
   volume_ = std::move(volume);
-  const TransferPreset* p = presetId.empty() ? nullptr : findPreset(presetId);
-  if (!p) {
-    p = &defaultPresetFor(volume_.info.modality, volume_.info.range[0]);
-  }
-  presetId_ = p->id;
-  voxlab::applyPreset(*p, volume_.info.range[0], volume_.info.range[1], property_);
+  gradientHistogram_.reset();
+  std::optional<TransferPreset> p = presetId.empty() ? std::nullopt : lookupPreset(presetId);
+  if (!p) p = defaultPresetFor(volume_.info.modality, volume_.info.range[0]);
+  TransferPreset look = *p;
+  if (presetId.empty()) look.mode.reset(); // the data's default keeps the modes the user picked
+  applyPresetToSession(look, volume_.info, session_);
+  session_.source = volume_.source;
+  session_.modality = volume_.info.modality;
+  session_.plane.offset = 0.0;
+  rebuild();
   emit volumeChanged();
   emit propertyChanged();
 }
 
 bool Document::applyPreset(const std::string& presetId) {
-  const TransferPreset* p = findPreset(presetId);
-  if (!p) {
-    return false;
+  const std::optional<TransferPreset> p = lookupPreset(presetId);
+  return p && applyPreset(*p);
+}
+
+bool Document::applyPreset(const TransferPreset& preset) {
+  VolumeInfo info = volume_.info;
+  if (!hasVolume()) {
+    info.range[0] = 0.0;
+    info.range[1] = 1.0;
   }
-  presetId_ = p->id;
-  voxlab::applyPreset(*p, volume_.info.range[0], volume_.info.range[1], property_);
+  applyPresetToSession(preset, info, session_);
+  rebuild();
   emit propertyChanged();
   return true;
+}
+
+const GradientHistogram& Document::gradientHistogram() {
+  if (!gradientHistogram_) {
+    gradientHistogram_ = std::make_unique<GradientHistogram>(computeGradientHistogram(volume_.image));
+  }
+  return *gradientHistogram_;
 }
 
 } // namespace voxlab

@@ -1,12 +1,18 @@
 #pragma once
-// The open document: the loaded volume and the one vtkVolumeProperty both sides render with.
-// Docks and the view bind to its signals; it never touches a widget.
+// The open document: the loaded volume and the session settings both sides render with (front
+// and back transfer functions, each side's render settings, the cutting plane), turned into
+// vtkVolumeProperty objects and Techniques that the view shows. Docks and the view bind to
+// its signals; it never touches a widget.
 #include <QObject>
 
-#include <vtkSmartPointer.h>
-#include <vtkVolumeProperty.h>
+#include <memory>
 
+#include "GradientHistogram.h"
+#include "SceneSetup.h"
+#include "Session.h"
 #include "VolumeLoader.h"
+
+class vtkVolumeProperty;
 
 namespace voxlab {
 
@@ -18,22 +24,42 @@ public:
 
   bool hasVolume() const { return static_cast<bool>(volume_.image); }
   const LoadedVolume& volume() const { return volume_; }
-  vtkVolumeProperty* property() const { return property_; }
-  const std::string& presetId() const { return presetId_; }
+  // The left side's property in front of the plane (the whole volume when it is off).
+  vtkVolumeProperty* property() const { return setup_.property[0]; }
+  vtkVolumeProperty* property(int side) const { return setup_.property[side]; }
+  const Technique& technique(int side) const { return setup_.technique[side]; }
+  const std::string& presetId() const { return session_.presetId; }
+  double valueMin() const { return hasVolume() ? volume_.info.range[0] : 0.0; }
+  double valueMax() const { return hasVolume() ? volume_.info.range[1] : 1.0; }
 
-  // Replaces the volume and applies the preset suited to it (or `presetId` when it names one).
+  // The settings being edited. Camera and source are filled in by whoever saves.
+  const Session& session() const { return session_; }
+  void setSession(const Session& session);
+  void setSide(int side, const SideSettings& settings);
+  void setTransfer(TransferChoice which, const TransferFunction& tf);
+  void setPlane(const CutPlaneSettings& plane);
+
+  // Replaces the volume; the preset suited to it (or `presetId` when it names one) sets the
+  // transfer functions and shading, the sides keep their mappers and modes.
   void setVolume(LoadedVolume volume, const std::string& presetId = {});
-  // Returns false for an unknown id and changes nothing.
+  // Built-in or user preset, technique included; false for an unknown id, changing nothing.
   bool applyPreset(const std::string& presetId);
+  bool applyPreset(const TransferPreset& preset);
+
+  // Value x gradient-magnitude histogram of the volume, computed on first use.
+  const GradientHistogram& gradientHistogram();
 
 signals:
   void volumeChanged();
-  void propertyChanged();
+  void propertyChanged(); // any session setting changed; the view re-renders
 
 private:
+  void rebuild();
+
   LoadedVolume volume_;
-  vtkSmartPointer<vtkVolumeProperty> property_;
-  std::string presetId_;
+  Session session_;
+  SceneSetup setup_;
+  std::unique_ptr<GradientHistogram> gradientHistogram_;
 };
 
 } // namespace voxlab

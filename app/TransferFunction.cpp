@@ -1,7 +1,6 @@
 #include "TransferFunction.h"
 
 #include <vtkColorTransferFunction.h>
-#include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolumeProperty.h>
@@ -49,9 +48,29 @@ TransferFunction::TransferFunction(double lo, double hi) {
 }
 
 TransferFunction TransferFunction::fromPreset(const TransferPreset& preset, double lo, double hi) {
-  vtkNew<vtkVolumeProperty> property;
-  applyPreset(preset, lo, hi, property);
-  TransferFunction tf = fromVtk(property->GetRGBTransferFunction(0), property->GetScalarOpacity(0), lo, hi);
+  // The preset's points in data values, unclamped, then cut to [lo, hi]: points inside are kept
+  // bit for bit (a saved function reads back equal), the ends are evaluated where needed.
+  const double span = hi > lo ? hi - lo : 1.0;
+  auto at = [&](double x) { return preset.range == PresetRange::Relative ? lo + x * span : x; };
+  TransferFunction raw;
+  for (const auto& c : preset.color) raw.color_.push_back({at(c.x), unit(c.r), unit(c.g), unit(c.b)});
+  for (const auto& a : preset.opacity) raw.opacity_.push_back({at(a.x), unit(a.a)});
+  TransferFunction tf;
+  tf.setRange(lo, hi);
+  auto cut = [&](const auto& points, auto& out, auto valueAt) {
+    if (points.empty()) return;
+    // An end is sampled only where points reach beyond it (beyond the outer points the
+    // function is constant, as in VTK, so nothing is lost otherwise).
+    if (points.front().x < tf.lo_) insertSorted(out, valueAt(tf.lo_));
+    if (points.back().x > tf.hi_) insertSorted(out, valueAt(tf.hi_));
+    for (const auto& p : points) {
+      if (p.x >= tf.lo_ && p.x <= tf.hi_) insertSorted(out, p);
+    }
+  };
+  cut(raw.color_, tf.color_, [&](double x) { return raw.colorAt(x); });
+  cut(raw.opacity_, tf.opacity_, [&](double x) { return OpacityPoint{x, raw.opacityAt(x)}; });
+  if (tf.color_.empty()) tf.color_ = {{tf.lo_, 0, 0, 0}, {tf.hi_, 1, 1, 1}};
+  if (tf.opacity_.empty()) tf.opacity_ = {{tf.lo_, 0}, {tf.hi_, 1}};
   tf.gradient_ = preset.gradientOpacity;
   return tf;
 }
@@ -101,6 +120,26 @@ void TransferFunction::setRange(double lo, double hi) {
 }
 
 double TransferFunction::clampX(double x) const { return std::clamp(x, lo_, hi_); }
+
+ColorPoint TransferFunction::colorAt(double x) const {
+  if (color_.empty()) return {x, 0, 0, 0};
+  auto it = std::lower_bound(color_.begin(), color_.end(), x, [](const ColorPoint& q, double v) { return q.x < v; });
+  if (it == color_.begin()) return {x, it->r, it->g, it->b};
+  if (it == color_.end()) return {x, color_.back().r, color_.back().g, color_.back().b};
+  const ColorPoint& a = *(it - 1);
+  const double t = it->x > a.x ? (x - a.x) / (it->x - a.x) : 0.0;
+  return {x, a.r + t * (it->r - a.r), a.g + t * (it->g - a.g), a.b + t * (it->b - a.b)};
+}
+
+double TransferFunction::opacityAt(double x) const {
+  if (opacity_.empty()) return 0.0;
+  auto it = std::lower_bound(opacity_.begin(), opacity_.end(), x, [](const OpacityPoint& q, double v) { return q.x < v; });
+  if (it == opacity_.begin()) return it->a;
+  if (it == opacity_.end()) return opacity_.back().a;
+  const OpacityPoint& a = *(it - 1);
+  const double t = it->x > a.x ? (x - a.x) / (it->x - a.x) : 0.0;
+  return a.a + t * (it->a - a.a);
+}
 
 int TransferFunction::insertColor(ColorPoint p) {
   return insertSorted(color_, ColorPoint{clampX(p.x), unit(p.r), unit(p.g), unit(p.b)});

@@ -33,6 +33,11 @@ public:
   const std::vector<OpacityPoint>& opacity() const { return opacity_; }
   const std::vector<OpacityPoint>& gradientOpacity() const { return gradient_; }
 
+  // The piecewise-linear function between the points (as VTK evaluates it, in RGB), for
+  // drawing and for new points that should not change the function where they land.
+  ColorPoint colorAt(double x) const;
+  double opacityAt(double x) const;
+
   // Inserts a point in order (replacing one at the same position); returns its index.
   int insertColor(ColorPoint p);
   int insertOpacity(OpacityPoint p);

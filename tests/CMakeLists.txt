@@ -31,12 +31,13 @@ voxlab_test(voxlab_io_tests
   LIBS voxlab_io VTK::IOImage ZLIB::ZLIB LABELS io)
 voxlab_test(voxlab_app_tests
   SOURCES app/test_loader.cpp app/test_presets.cpp app/test_transfer_function.cpp app/test_session.cpp
+          app/test_gradient_histogram.cpp
   LIBS voxlab_app LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
   LIBS voxlab_app LABELS "gl")
 voxlab_test(voxlab_ui_tests
-  SOURCES ui/test_main_window.cpp
+  SOURCES ui/test_main_window.cpp ui/test_docks.cpp
   LIBS voxlab_ui Qt6::Test LABELS "gl;ui")
 
 # The command line, end to end.

@@ -1,10 +1,18 @@
 # Qt widgets only: the main window, the Qt 6 <-> VTK viewport bridge and the docks.
 add_library(voxlab_ui STATIC
   ComparisonView.cpp
+  CutPlaneDock.cpp
   HistogramWidget.cpp
   InfoDock.cpp
+  LevoyDock.cpp
+  LevoyTriangleEditor.cpp
   MainWindow.cpp
+  MainWindowSession.cpp
+  RenderSettingsDock.cpp
   ScreenshotDialog.cpp
+  SessionEdit.cpp
+  TransferFunctionDock.cpp
+  TransferFunctionEditor.cpp
   VtkViewport.cpp)
 target_include_directories(voxlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voxlab_ui

@@ -1,6 +1,7 @@
 #include "ComparisonView.h"
 
 #include "Document.h"
+#include "DockControls.h"
 #include "OffscreenRender.h"
 #include "VtkViewport.h"
 #include "vtk/MapperCatalog.h"
@@ -9,10 +10,12 @@
 #include <QHBoxLayout>
 #include <QImage>
 #include <QLabel>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
 
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
 namespace voxlab {
@@ -22,7 +25,6 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
   viewport_ = new VtkViewport(this);
   viewport_->setObjectName("viewport");
   scene_ = std::make_unique<ComparisonScene>(viewport_->renderWindow());
-  scene_->setProperty(document_->property());
 
   auto* header = new QHBoxLayout;
   header->setContentsMargins(4, 2, 4, 2);
@@ -55,7 +57,37 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
 
   connect(viewport_, &VtkViewport::frameRendered, this, &ComparisonView::updateTimes);
   connect(document_, &Document::volumeChanged, this, &ComparisonView::onVolumeChanged);
-  connect(document_, &Document::propertyChanged, this, &ComparisonView::render);
+  connect(document_, &Document::propertyChanged, this, &ComparisonView::applyDocument);
+  applyDocument();
+}
+
+void ComparisonView::applyDocument() {
+  const Session& session = document_->session();
+  for (Side side : {Side::Left, Side::Right}) {
+    const int i = static_cast<int>(side);
+    const SideSettings& s = session.sides[static_cast<std::size_t>(i)];
+    const bool newMapper = scene_->mapperId(side) != s.mapper && scene_->setMapper(side, s.mapper);
+    scene_->setProperty(side, document_->property(i));
+    scene_->setTechnique(side, document_->technique(i));
+    {
+      const QSignalBlocker blockMapper(combo_[i]), blockMode(mode_[i]);
+      combo_[i]->setCurrentIndex(combo_[i]->findData(QString::fromStdString(scene_->mapperId(side))));
+      mode_[i]->setCurrentIndex(mode_[i]->findData(static_cast<int>(s.mode)));
+    }
+    updateModeHint(side);
+    if (newMapper) {
+      time_[i]->setText(tr("—"));
+      emit mapperChanged(side, QString::fromStdString(s.mapper));
+    }
+  }
+  render();
+}
+
+void ComparisonView::setInteracting(bool interacting) {
+  // While a dock control is dragged the view renders as while the camera moves: coarser.
+  vtkRenderWindowInteractor* i = viewport_->interactor();
+  viewport_->renderWindow()->SetDesiredUpdateRate(interacting ? i->GetDesiredUpdateRate() : i->GetStillUpdateRate());
+  render();
 }
 
 ComparisonView::~ComparisonView() = default;
@@ -77,10 +109,7 @@ QComboBox* ComparisonView::makeMapperCombo(Side side) {
 QComboBox* ComparisonView::makeModeCombo(Side side) {
   auto* combo = new QComboBox(this);
   combo->setObjectName(side == Side::Left ? "leftMode" : "rightMode");
-  for (core::RenderMode m : {core::RenderMode::Composite, core::RenderMode::Mip, core::RenderMode::MinIp,
-                             core::RenderMode::Isosurface, core::RenderMode::Levoy, core::RenderMode::Slicer}) {
-    combo->addItem(QString::fromLatin1(core::modeName(m)), static_cast<int>(m));
-  }
+  fillModeCombo(combo);
   connect(combo, &QComboBox::currentIndexChanged, this, [this, combo, side](int) {
     setMode(side, static_cast<core::RenderMode>(combo->currentData().toInt()));
   });
@@ -88,18 +117,11 @@ QComboBox* ComparisonView::makeModeCombo(Side side) {
 }
 
 void ComparisonView::setMode(Side side, core::RenderMode mode) {
-  Technique t = scene_->technique(side);
-  if (t.mode != mode) {
-    t.mode = mode;
-    scene_->setTechnique(side, t);
+  SideSettings s = document_->session().sides[static_cast<std::size_t>(side)];
+  if (s.mode != mode) {
+    s.mode = mode;
+    document_->setSide(static_cast<int>(side), s); // comes back through applyDocument
   }
-  QComboBox* combo = mode_[static_cast<int>(side)];
-  const int index = combo->findData(static_cast<int>(mode));
-  if (combo->currentIndex() != index) {
-    combo->setCurrentIndex(index);
-  }
-  updateModeHint(side);
-  render();
 }
 
 void ComparisonView::updateModeHint(Side side) {
@@ -116,18 +138,12 @@ void ComparisonView::updateModeHint(Side side) {
 }
 
 void ComparisonView::setMapper(Side side, const std::string& id) {
-  if (!scene_->setMapper(side, id)) {
+  SideSettings s = document_->session().sides[static_cast<std::size_t>(side)];
+  if (!findMapper(id) || s.mapper == id) {
     return;
   }
-  QComboBox* combo = combo_[static_cast<int>(side)];
-  const int index = combo->findData(QString::fromStdString(id));
-  if (combo->currentIndex() != index) {
-    combo->setCurrentIndex(index); // re-enters setMapper, which is then a no-op
-  }
-  time_[static_cast<int>(side)]->setText(tr("—"));
-  updateModeHint(side);
-  emit mapperChanged(side, QString::fromStdString(id));
-  render();
+  s.mapper = id;
+  document_->setSide(static_cast<int>(side), s); // comes back through applyDocument
 }
 
 void ComparisonView::setLayout(ViewLayout layout) {

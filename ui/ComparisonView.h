@@ -37,6 +37,8 @@ public:
   void zoom(double factor);
   void pan(double dxFraction, double dyFraction); // fractions of the view height
   void render();
+  // Interactive (coarser) quality while a dock control is dragged, full quality after.
+  void setInteracting(bool interacting);
 
   // What the window shows now, in device pixels; a side is cropped from the whole view.
   QImage grab(ScreenshotScope scope);
@@ -46,6 +48,7 @@ signals:
   void frameTimesChanged(double leftMs, double rightMs);
 
 private:
+  void applyDocument(); // mappers, properties and techniques of both sides from the document
   void onVolumeChanged();
   void updateTimes();
   QComboBox* makeMapperCombo(Side side);

@@ -4,7 +4,11 @@
 #include "ComparisonView.h"
 #include "DicomSeries.h"
 #include "Document.h"
+#include "CutPlaneDock.h"
 #include "InfoDock.h"
+#include "LevoyDock.h"
+#include "RenderSettingsDock.h"
+#include "TransferFunctionDock.h"
 #include "OffscreenRender.h"
 #include "SampleVolumes.h"
 #include "ScreenshotDialog.h"
@@ -33,6 +37,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
+#include <QUndoStack>
 
 namespace voxlab {
 namespace {
@@ -59,6 +64,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   setCentralWidget(view_);
   info_ = new InfoDock(document_, this);
   addDockWidget(Qt::RightDockWidgetArea, info_);
+  buildDocks();
   buildStatusBar();
   buildMenus();
   restoreSettings();
@@ -107,10 +113,23 @@ void MainWindow::buildMenus() {
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   updateRecentMenu();
   file->addSeparator();
+  file->addAction(tr("Open Sess&ion…"), QKeySequence(tr("Ctrl+Alt+O")), this, &MainWindow::chooseSessionToOpen);
+  file->addAction(tr("Sa&ve Session…"), QKeySequence::Save, this, &MainWindow::chooseSessionToSave);
+  file->addSeparator();
   file->addAction(tr("Save &Screenshot…"), QKeySequence(tr("Ctrl+Shift+S")), this,
                   &MainWindow::saveScreenshot);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence(tr("Ctrl+Z")));
+  undo->setObjectName("actionUndo");
+  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
+  redo->setObjectName("actionRedo");
+  edit->addAction(undo);
+  edit->addAction(redo);
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   viewMenu->addAction(tr("&Reset Camera"), QKeySequence(tr("R")), view_, &ComparisonView::resetCamera);
@@ -142,16 +161,23 @@ void MainWindow::buildMenus() {
                         [this, p] { view_->pan(p.dx, p.dy); });
   }
   viewMenu->addSeparator();
-  viewMenu->addAction(info_->toggleViewAction());
+  QMenu* docks = viewMenu->addMenu(tr("&Docks"));
+  int dockKey = 3;
+  for (QDockWidget* d : std::initializer_list<QDockWidget*>{info_, tfDock_, levoyDock_, planeDock_, settingsDock_}) {
+    QAction* toggle = d->toggleViewAction();
+    toggle->setShortcut(QKeySequence(QString("Ctrl+%1").arg(dockKey++)));
+    docks->addAction(toggle);
+  }
   connect(view_, &ComparisonView::mapperChanged, this, [this] { saveSettings(); });
   QAction* shading = viewMenu->addAction(tr("&Shading"), QKeySequence(tr("S")), this, [this](bool on) {
-    document_->property()->SetShade(on ? 1 : 0);
-    emit document_->propertyChanged();
+    Session s = document_->session();
+    for (SideSettings& one : s.sides) one.shading.enabled = on;
+    document_->setSession(s);
   });
   shading->setCheckable(true);
   shading->setObjectName("actionShading");
   connect(document_, &Document::propertyChanged, shading, [this, shading] {
-    shading->setChecked(document_->property()->GetShade() != 0);
+    shading->setChecked(document_->session().sides[0].shading.enabled);
   });
 
   presetMenu_ = menuBar()->addMenu(tr("&Presets"));
@@ -281,11 +307,13 @@ void MainWindow::onLoaded(const LoadResult& result) {
   cancel_->setVisible(false);
   const QString source = loader_->source();
   if (result.cancelled) {
+    pendingSession_.reset();
     statusBar()->showMessage(tr("Loading cancelled; the previous volume stays open"), kMessageMs);
     emit loadFinished(false, tr("cancelled"));
     return;
   }
   if (!result.ok) {
+    pendingSession_.reset();
     statusBar()->clearMessage();
     showError(tr("Cannot open volume"), QString::fromStdString(result.error) +
                                             tr("\n\nThe previous volume stays open."));
@@ -294,6 +322,11 @@ void MainWindow::onLoaded(const LoadResult& result) {
   }
   const QString preset = !options_.preset.isEmpty() ? options_.preset : QString();
   document_->setVolume(result.volume, preset.toStdString());
+  undo_->clear(); // edits of the previous volume's functions do not apply to this one
+  if (pendingSession_) {
+    applySession(*pendingSession_);
+    pendingSession_.reset();
+  }
   options_.preset.clear(); // a preset named on the command line applies to the first volume only
   setWindowTitle(QString("VoxLab — %1").arg(QString::fromStdString(result.volume.displayName)));
   statusBar()->showMessage(tr("Loaded %1").arg(source), kMessageMs);
@@ -362,14 +395,18 @@ void MainWindow::saveScreenshot() {
     OffscreenRequest req;
     ComparisonScene& scene = view_->scene();
     const bool both = c.scope == ScreenshotScope::WholeView && scene.layout() == ViewLayout::SideBySide;
-    req.leftMapper = scene.mapperId(c.scope == ScreenshotScope::RightSide ? Side::Right : Side::Left);
+    const Side first = c.scope == ScreenshotScope::RightSide ? Side::Right : Side::Left;
+    req.leftMapper = scene.mapperId(first);
+    req.technique[0] = scene.technique(first);
+    req.technique[1] = scene.technique(Side::Right);
+    req.rightProperty = both ? document_->property(1) : nullptr;
     req.rightMapper = both ? scene.mapperId(Side::Right) : std::string();
     req.width = c.size.width();
     req.height = c.size.height();
     req.camera = scene.camera();
     req.timedFrames = 0;
     QApplication::setOverrideCursor(Qt::WaitCursor);
-    OffscreenResult r = renderOffscreen(document_->volume(), document_->property(), req);
+    OffscreenResult r = renderOffscreen(document_->volume(), document_->property(static_cast<int>(first)), req);
     QApplication::restoreOverrideCursor();
     view_->viewport()->requestRender(); // our GL context was not current while VTK rendered
     if (!r.ok) {
@@ -400,6 +437,9 @@ void MainWindow::showShortcuts() {
          "<tr><td>Alt+1 … Alt+5</td><td>transfer-function presets</td></tr>"
          "<tr><td>Ctrl+O, Ctrl+Shift+O</td><td>open file, open DICOM folder</td></tr>"
          "<tr><td>Ctrl+Shift+S</td><td>save screenshot</td></tr>"
+         "<tr><td>Ctrl+S, Ctrl+Alt+O</td><td>save session, open session</td></tr>"
+         "<tr><td>Ctrl+Z, Ctrl+Shift+Z</td><td>undo, redo transfer-function and plane edits</td></tr>"
+         "<tr><td>Ctrl+3 … Ctrl+7</td><td>show or hide the docks</td></tr>"
          "</table>"));
 }
 

@@ -4,6 +4,9 @@
 #include <QMainWindow>
 #include <QStringList>
 
+#include <optional>
+
+#include "Session.h"
 #include "VolumeLoader.h"
 
 class QLabel;
@@ -11,6 +14,7 @@ class QMenu;
 class QProgressBar;
 class QPushButton;
 class QActionGroup;
+class QUndoStack;
 
 namespace voxlab {
 
@@ -18,6 +22,10 @@ class AsyncLoader;
 class ComparisonView;
 class Document;
 class InfoDock;
+class CutPlaneDock;
+class LevoyDock;
+class RenderSettingsDock;
+class TransferFunctionDock;
 
 struct WindowOptions {
   QString leftMapper;   // empty: as last time
@@ -40,6 +48,19 @@ public:
   void openDefault();
   ComparisonView* view() const { return view_; }
   Document* document() const { return document_; }
+  QUndoStack* undoStack() const { return undo_; }
+  TransferFunctionDock* transferDock() const { return tfDock_; }
+  LevoyDock* levoyDock() const { return levoyDock_; }
+  CutPlaneDock* planeDock() const { return planeDock_; }
+  RenderSettingsDock* settingsDock() const { return settingsDock_; }
+
+  // What File > Save Session writes: the document's settings, the data source, the camera
+  // and the layout.
+  Session currentSession() const;
+  bool saveSessionTo(const QString& path, QString& error);
+  // Reads the file (a broken one: false, nothing changes) and loads its volume; the settings
+  // apply when it has loaded (loadFinished), at once when the volume is already open.
+  bool openSession(const QString& path, QString& error);
 
 signals:
   void loadFinished(bool ok, const QString& error);
@@ -51,6 +72,10 @@ protected:
 
 private:
   void buildMenus();
+  void buildDocks();
+  void applySession(const Session& session);
+  void chooseSessionToOpen();
+  void chooseSessionToSave();
   void buildStatusBar();
   void fillSampleMenu(QMenu* menu);
   void updateRecentMenu();
@@ -70,6 +95,12 @@ private:
   AsyncLoader* loader_;
   ComparisonView* view_;
   InfoDock* info_;
+  QUndoStack* undo_;
+  TransferFunctionDock* tfDock_ = nullptr;
+  LevoyDock* levoyDock_ = nullptr;
+  CutPlaneDock* planeDock_ = nullptr;
+  RenderSettingsDock* settingsDock_ = nullptr;
+  std::optional<Session> pendingSession_;
   QMenu* recentMenu_ = nullptr;
   QMenu* presetMenu_ = nullptr;
   QActionGroup* presetGroup_ = nullptr;

@@ -44,7 +44,7 @@ TEST_CASE("inserting points keeps them ordered and clamped", "[app][tf]") {
   CHECK(tf.color().front().b == 1.0);
 }
 
-TEST_CASE("moving a point never passes its neighbours; deleting keeps one", "[app][tf]") {
+TEST_CASE("moving a point never passes its neighbours and deleting keeps one", "[app][tf]") {
   TransferFunction tf(0.0, 100.0);
   tf.insertOpacity({50.0, 0.5});
   REQUIRE(tf.moveOpacity(1, {90.0, 0.25}));
@@ -83,6 +83,15 @@ TEST_CASE("to VTK and back keeps the function over the data range", "[app][tf]")
     CHECK_THAT(a[1], WithinAbs(b[1], 1e-9));
   }
   CHECK(TransferFunction::fromVtk(color, opacity, -500.0, 1500.0) == tf);
+  // The model's own evaluation (used for drawing and new points) matches VTK's.
+  for (double x : {-500.0, 37.0, 641.0, 1499.0}) {
+    INFO("x = " << x);
+    CHECK_THAT(tf.opacityAt(x), WithinAbs(opacity->GetValue(x), 1e-9));
+    double rgb[3];
+    color->GetColor(x, rgb);
+    CHECK_THAT(tf.colorAt(x).r, WithinAbs(rgb[0], 1e-9));
+    CHECK_THAT(tf.colorAt(x).b, WithinAbs(rgb[2], 1e-9));
+  }
 }
 
 TEST_CASE("transfer functions round-trip through the preset JSON", "[app][tf]") {

@@ -4,6 +4,7 @@
 #include "Document.h"
 #include "MainWindow.h"
 #include "VtkViewport.h"
+#include "ui_test_helpers.h"
 
 #include <catch2/catch.hpp>
 
@@ -20,38 +21,7 @@
 
 using namespace voxlab;
 
-namespace {
-QApplication& app() {
-  static int argc = 1;
-  static char name[] = "voxlab_ui_tests";
-  static char* argv[] = {name, nullptr};
-  static QApplication* instance = [] {
-    QStandardPaths::setTestModeEnabled(true); // keep the user's settings out of it
-    VtkViewport::setDefaultSurfaceFormat();
-    auto* a = new QApplication(argc, argv);
-    QApplication::setOrganizationName("VoxLabTests");
-    return a;
-  }();
-  return *instance;
-}
-
-bool waitFor(QSignalSpy& spy, int ms) {
-  return spy.count() > 0 || spy.wait(ms);
-}
-
-double stddevOfLuma(const QImage& img) {
-  double sum = 0, sum2 = 0;
-  const int n = img.width() * img.height();
-  for (int y = 0; y < img.height(); ++y)
-    for (int x = 0; x < img.width(); ++x) {
-      const double v = qGray(img.pixel(x, y));
-      sum += v;
-      sum2 += v * v;
-    }
-  const double mean = sum / n;
-  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
-}
-} // namespace
+using namespace voxlab::testing;
 
 TEST_CASE("the main window loads, renders both sides and keeps state on a bad file", "[ui][gl]") {
   app();

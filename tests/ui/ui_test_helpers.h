@@ -1,0 +1,58 @@
+#pragma once
+// Shared set-up of the UI smoke tests: one QApplication in test mode (the user's settings stay
+// out of it), waiting on signals, and image measures.
+#include "VtkViewport.h"
+
+#include <QApplication>
+#include <QImage>
+#include <QSignalSpy>
+#include <QStandardPaths>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace voxlab::testing {
+
+inline QApplication& app() {
+  static int argc = 1;
+  static char name[] = "voxlab_ui_tests";
+  static char* argv[] = {name, nullptr};
+  static QApplication* instance = [] {
+    QStandardPaths::setTestModeEnabled(true);
+    VtkViewport::setDefaultSurfaceFormat();
+    auto* a = new QApplication(argc, argv);
+    QApplication::setOrganizationName("VoxLabTests");
+    return a;
+  }();
+  return *instance;
+}
+
+inline bool waitFor(QSignalSpy& spy, int ms) { return spy.count() > 0 || spy.wait(ms); }
+
+inline double stddevOfLuma(const QImage& img) {
+  double sum = 0, sum2 = 0;
+  const int n = img.width() * img.height();
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const double v = qGray(img.pixel(x, y));
+      sum += v;
+      sum2 += v * v;
+    }
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+// Mean absolute difference per channel (0..255); 255 when the sizes differ.
+inline double meanAbsDiff(const QImage& a, const QImage& b) {
+  if (a.size() != b.size() || a.isNull()) return 255.0;
+  double sum = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+      sum += std::abs(qRed(p) - qRed(q)) + std::abs(qGreen(p) - qGreen(q)) + std::abs(qBlue(p) - qBlue(q));
+    }
+  return sum / (3.0 * a.width() * a.height());
+}
+
+} // namespace voxlab::testing

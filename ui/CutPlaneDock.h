@@ -1,0 +1,54 @@
+#pragma once
+// Dock for the cutting plane: on/off, normal and offset (undoable), and per side of the view
+// and of the plane the mode, the iso value and colour and which transfer function applies.
+// The plane is edited as numbers only: vtkImplicitPlaneWidget2 needs VTK's interactor to own
+// the mouse, which our Qt 6 bridge shares with the camera style.
+#include <QDockWidget>
+
+#include <functional>
+
+#include "SideSettings.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QPushButton;
+class QSlider;
+class QUndoStack;
+
+namespace voxlab {
+
+class Document;
+
+class CutPlaneDock : public QDockWidget {
+  Q_OBJECT
+public:
+  CutPlaneDock(Document* document, QUndoStack* undo, QWidget* parent = nullptr);
+
+signals:
+  void interacting(bool on);
+
+private:
+  void editPlane(const std::function<void(CutPlaneSettings&)>& change, int mergeKey, const QString& text);
+  void editLook(const std::function<void(SideSettings&, SideLook&)>& change, const QString& text);
+  double offsetLimit() const;
+  void refresh();
+
+  Document* document_;
+  QUndoStack* undo_;
+  QCheckBox* enabled_;
+  QDoubleSpinBox* normal_[3];
+  QDoubleSpinBox* offset_;
+  QSlider* offsetSlider_;
+  QComboBox* side_;
+  QComboBox* planeSide_;
+  QComboBox* mode_;
+  QCheckBox* autoIso_;
+  QDoubleSpinBox* iso_;
+  QCheckBox* autoIsoColor_;
+  QPushButton* isoColor_;
+  QComboBox* transfer_;
+  int dragKey_ = -1;
+};
+
+} // namespace voxlab

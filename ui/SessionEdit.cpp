@@ -1,0 +1,59 @@
+#include "SessionEdit.h"
+
+#include "Document.h"
+
+#include <QUndoStack>
+
+namespace voxlab {
+namespace {
+void copyPart(SessionPart part, const Session& from, Session& to) {
+  switch (part) {
+  case SessionPart::Transfer: to.transfer = from.transfer; break;
+  case SessionPart::Looks:
+    for (std::size_t i = 0; i < 2; ++i) {
+      to.sides[i].front = from.sides[i].front;
+      to.sides[i].back = from.sides[i].back;
+      to.sides[i].frontTransfer = from.sides[i].frontTransfer;
+      to.sides[i].backTransfer = from.sides[i].backTransfer;
+    }
+    break;
+  case SessionPart::Plane: to.plane = from.plane; break;
+  case SessionPart::Whole: to = from; break;
+  }
+}
+} // namespace
+
+SessionEdit::SessionEdit(Document* document, SessionPart part, const Session& before, const Session& after,
+                         const QString& text, int mergeKey)
+    : QUndoCommand(text), document_(document), part_(part), before_(before), after_(after), mergeKey_(mergeKey) {}
+
+void SessionEdit::apply(const Session& from) {
+  Session s = document_->session();
+  copyPart(part_, from, s);
+  document_->setSession(s);
+}
+
+void SessionEdit::undo() { apply(before_); }
+void SessionEdit::redo() { apply(after_); }
+
+bool SessionEdit::mergeWith(const QUndoCommand* other) {
+  const auto* o = static_cast<const SessionEdit*>(other);
+  if (o->mergeKey_ != mergeKey_ || o->part_ != part_) return false;
+  after_ = o->after_;
+  return true;
+}
+
+void pushSessionEdit(QUndoStack* stack, Document* document, SessionPart part, const QString& text,
+                     const std::function<void(Session&)>& change, int mergeKey) {
+  const Session before = document->session();
+  Session after = before;
+  change(after);
+  stack->push(new SessionEdit(document, part, before, after, text, mergeKey)); // push runs redo()
+}
+
+int nextMergeKey() {
+  static int key = 0;
+  return ++key;
+}
+
+} // namespace voxlab
