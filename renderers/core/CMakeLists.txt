@@ -7,8 +7,10 @@ add_library(voxlab_core STATIC
   ImageMetrics.cpp
   Ray.cpp
   RayCaster.cpp
+  ReferenceRender.cpp
   RenderPlan.cpp
   TransferTable.cpp)
 target_include_directories(voxlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(voxlab_core PRIVATE voxlab_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(voxlab_core PUBLIC Threads::Threads PRIVATE voxlab_warnings)
 set_target_properties(voxlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

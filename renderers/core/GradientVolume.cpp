@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <cmath>
 #include <cstdint>
 
 namespace voxlab::core {
@@ -21,9 +20,11 @@ template <typename F> float difference(int i, int n, F valueAt) {
   }
   return 0.5f * (valueAt(i + 1) - valueAt(i - 1));
 }
+int clampTo(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
 } // namespace
 
-template <typename T> void GradientVolume::build(const VolumeView<T>& v) {
+template <typename T> void GradientVolume::build(const VolumeView<T>& v, GradientFilter filter) {
+  filter_ = filter;
   nx_ = v.nx;
   ny_ = v.ny;
   nz_ = v.nz;
@@ -37,9 +38,28 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v) {
     for (int y = 0; y < ny_; ++y) {
       for (int x = 0; x < nx_; ++x, ++k) {
         Gradient& g = g_[k];
-        g.x = difference(x, nx_, [&](int i) { return static_cast<float>(v.at(i, y, z)); });
-        g.y = difference(y, ny_, [&](int j) { return static_cast<float>(v.at(x, j, z)); });
-        g.z = difference(z, nz_, [&](int l) { return static_cast<float>(v.at(x, y, l)); });
+        if (filter == GradientFilter::Central) {
+          g.x = difference(x, nx_, [&](int i) { return static_cast<float>(v.at(i, y, z)); });
+          g.y = difference(y, ny_, [&](int j) { return static_cast<float>(v.at(x, j, z)); });
+          g.z = difference(z, nz_, [&](int l) { return static_cast<float>(v.at(x, y, l)); });
+        } else {
+          // Sobel: the central difference averaged over the 3x3 neighbours across the axis
+          // with weights [1 2 1]/4 x [1 2 1]/4 (border neighbours repeat).
+          float sxg = 0, syg = 0, szg = 0;
+          for (int a = -1; a <= 1; ++a) {
+            for (int b = -1; b <= 1; ++b) {
+              const float w = (a == 0 ? 0.5f : 0.25f) * (b == 0 ? 0.5f : 0.25f);
+              const int ya = clampTo(y + a, ny_), zb = clampTo(z + b, nz_), xa = clampTo(x + a, nx_);
+              const int zb2 = clampTo(z + b, nz_), yb = clampTo(y + b, ny_);
+              sxg += w * difference(x, nx_, [&](int i) { return static_cast<float>(v.at(i, ya, zb)); });
+              syg += w * difference(y, ny_, [&](int j) { return static_cast<float>(v.at(xa, j, zb2)); });
+              szg += w * difference(z, nz_, [&](int l) { return static_cast<float>(v.at(xa, yb, l)); });
+            }
+          }
+          g.x = sxg;
+          g.y = syg;
+          g.z = szg;
+        }
         const float wx = g.x * sx, wy = g.y * sy, wz = g.z * sz;
         const float m = wx * wx + wy * wy + wz * wz;
         if (m > maxSq && m <= FLT_MAX) { // skips NaN and Inf (next to non-finite voxels)
@@ -66,9 +86,9 @@ float GradientVolume::maxMagnitude(const Mat3& n) const {
   return static_cast<float>(std::sqrt(maxSq));
 }
 
-template void GradientVolume::build<std::uint8_t>(const VolumeView<std::uint8_t>&);
-template void GradientVolume::build<std::int16_t>(const VolumeView<std::int16_t>&);
-template void GradientVolume::build<std::uint16_t>(const VolumeView<std::uint16_t>&);
-template void GradientVolume::build<float>(const VolumeView<float>&);
+template void GradientVolume::build<std::uint8_t>(const VolumeView<std::uint8_t>&, GradientFilter);
+template void GradientVolume::build<std::int16_t>(const VolumeView<std::int16_t>&, GradientFilter);
+template void GradientVolume::build<std::uint16_t>(const VolumeView<std::uint16_t>&, GradientFilter);
+template void GradientVolume::build<float>(const VolumeView<float>&, GradientFilter);
 
 } // namespace voxlab::core

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/Math.h"
+#include "core/RenderParams.h"
 #include "core/Sampler.h"
 #include "core/Volume.h"
 
@@ -18,7 +19,8 @@ struct Gradient {
 
 class GradientVolume {
 public:
-  template <typename T> void build(const VolumeView<T>& v);
+  template <typename T> void build(const VolumeView<T>& v, GradientFilter filter = GradientFilter::Central);
+  GradientFilter filter() const { return filter_; }
 
   bool empty() const { return g_.empty(); }
   int nx() const { return nx_; }
@@ -63,6 +65,7 @@ private:
   std::vector<Gradient> g_;
   int nx_ = 0, ny_ = 0, nz_ = 0;
   float maxMagnitude_ = 0.0f;
+  GradientFilter filter_ = GradientFilter::Central;
 };
 
 } // namespace voxlab::core

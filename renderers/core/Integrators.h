@@ -41,6 +41,10 @@ struct FrameContext {
   double step = 1.0;
   double unitDistance = 1.0;
   float earlyTerminationAlpha = 0.99f;
+  bool opacityCorrection = true;
+  // Towards the light: VTK's default light is a directional headlight, so one direction for
+  // the frame, the camera axis reversed (the view direction is taken as the same, H = L).
+  float toLight[3] = {0, 0, 1};
   Vec3 sliceCenter;     // world: the volume centre
   Vec3 sliceNormal;     // world: the view direction
   int dims[3] = {1, 1, 1};
@@ -63,12 +67,10 @@ using SegmentFn = void (*)(const void* sampler, const FrameContext&, const SideC
 
 namespace detail {
 
-template <typename T>
-[[gnu::always_inline]] inline Gradient gradientAt(const GradientVolume& g, const TrilinearSampler<T>&, const Cell& c) {
-  return g.sampleCell(c);
-}
-template <typename T>
-[[gnu::always_inline]] inline Gradient gradientAt(const GradientVolume& g, const BrickedSampler<T>&, const Cell& c) {
+// Trilinearly interpolated gradients for every filter but nearest (the cubic filters too: the
+// accuracy study varies the gradient estimator separately).
+template <class S>
+[[gnu::always_inline]] inline Gradient gradientAt(const GradientVolume& g, const S&, const Cell& c) {
   return g.sampleCell(c);
 }
 template <typename T>
@@ -84,9 +86,8 @@ template <class S, bool Shade>
     const float* m = f.normalFromIndexF;
     const float n[3] = {m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, m[3] * gi.x + m[4] * gi.y + m[5] * gi.z,
                         m[6] * gi.x + m[7] * gi.y + m[8] * gi.z};
-    const float toEye[3] = {static_cast<float>(-ray.worldDirection.x), static_cast<float>(-ray.worldDirection.y),
-                            static_cast<float>(-ray.worldDirection.z)};
-    return sc.shader.shade(n, toEye, c); // headlight: light at the camera
+    (void)ray;
+    return sc.shader.shade(n, f.toLight, c); // directional headlight along the camera axis
   } else {
     (void)s, (void)f, (void)sc, (void)ray, (void)cell;
     return c;
@@ -179,12 +180,13 @@ template <class F> void walkBricks(const BrickGrid& g, const Ray& ray, double t0
 
 // Midpoint-rule sample positions over [t0, t1]: sample k < n stands for the full step
 // [t0 + k dt, t0 + (k+1) dt]; when a remainder is left, sample n sits in its middle.
+// With a sample offset other than 0.5 (jitter) sample k < n sits at t0 + (k + offset) dt.
 struct MidpointGrid {
-  double t0, dt, rest;
+  double t0, dt, rest, offset;
   long long n;
   bool tail;
-  MidpointGrid(double a, double b, double step)
-      : t0(a), dt(step), rest(0), n(0), tail(false) {
+  MidpointGrid(double a, double b, double step, double sampleOffset = 0.5)
+      : t0(a), dt(step), rest(0), offset(sampleOffset), n(0), tail(false) {
     const double q = std::floor((b - a) / step);
     n = q > 0 ? static_cast<long long>(q) : 0;
     rest = (b - a) - static_cast<double>(n) * step;
@@ -192,10 +194,10 @@ struct MidpointGrid {
   }
   long long count() const { return tail ? n + 1 : n; }
   double at(long long k) const {
-    return k < n ? t0 + (static_cast<double>(k) + 0.5) * dt : t0 + static_cast<double>(n) * dt + 0.5 * rest;
+    return k < n ? t0 + (static_cast<double>(k) + offset) * dt : t0 + static_cast<double>(n) * dt + 0.5 * rest;
   }
   long long firstAtOrAfter(double t) const { // smallest k with at(k) >= t
-    long long k = static_cast<long long>(std::ceil((t - t0) / dt - 0.5));
+    long long k = static_cast<long long>(std::ceil((t - t0) / dt - offset));
     k = std::clamp(k, 0LL, count());
     while (k > 0 && at(k - 1) >= t) --k;
     while (k < count() && at(k) < t) ++k;
@@ -276,8 +278,8 @@ void compositeSegment(const void* sp, const FrameContext& f, const SideContext& 
                       double t0, double t1, Accum& acc) {
   const S& s = *static_cast<const S*>(sp);
   const SideParams& side = *sc.params;
-  const detail::MidpointGrid grid(t0, t1, f.step);
-  const double restExponent = grid.rest / f.unitDistance;
+  const detail::MidpointGrid grid(t0, t1, f.step, ray.sampleOffset);
+  const double restExponent = f.opacityCorrection ? grid.rest / f.unitDistance : 1.0;
   compositeMarch<S, Shade>(s, f, sc, ray, grid, t0, t1, acc,
                            [&](float v, const Cell&, bool last, Rgb& c, float& alpha) {
                              const Rgba& e = sc.stepTable.lookup(v);
@@ -293,8 +295,8 @@ void levoySegment(const void* sp, const FrameContext& f, const SideContext& sc, 
                   double t0, double t1, Accum& acc) {
   const S& s = *static_cast<const S*>(sp);
   const LevoyParams& lp = sc.params->levoy;
-  const detail::MidpointGrid grid(t0, t1, f.step);
-  const double restExponent = grid.rest / f.unitDistance;
+  const detail::MidpointGrid grid(t0, t1, f.step, ray.sampleOffset);
+  const double restExponent = f.opacityCorrection ? grid.rest / f.unitDistance : 1.0;
   const float lutScale = static_cast<float>(SideContext::kLevoyLut - 1);
   compositeMarch<S, Shade>(
       s, f, sc, ray, grid, t0, t1, acc, [&](float v, const Cell& cell, bool last, Rgb& c, float& alpha) {

@@ -44,8 +44,12 @@ bool clipToBox(Ray& ray, const int dims[3], double t0, double t1) {
 }
 
 Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3], double maxDistance) {
-  const double nx = 2.0 * (g.originX + px + 0.5) / g.viewportWidth - 1.0;
-  const double ny = 2.0 * (g.originY + py + 0.5) / g.viewportHeight - 1.0;
+  return subpixelRay(g, px + 0.5, py + 0.5, dims, maxDistance);
+}
+
+Ray subpixelRay(const FrameGeometry& g, double px, double py, const int dims[3], double maxDistance) {
+  const double nx = 2.0 * (g.originX + px) / g.viewportWidth - 1.0;
+  const double ny = 2.0 * (g.originY + py) / g.viewportHeight - 1.0;
   const Vec3 nearW = g.worldFromNdc.transformPoint({nx, ny, -1.0});
   const Vec3 farW = g.worldFromNdc.transformPoint({nx, ny, 1.0});
   Ray r;

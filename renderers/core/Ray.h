@@ -13,6 +13,7 @@ struct Ray {
   Vec3 worldOrigin;
   Vec3 worldDirection; // unit length
   double tNear = 0, tFar = -1; // the part inside the volume box; empty when tNear > tFar
+  float sampleOffset = 0.5f;   // where compositing samples sit within their step (0.5: midpoints)
 
   bool hit() const { return tNear <= tFar; }
   Vec3 at(double t) const { return origin + direction * t; }
@@ -39,5 +40,8 @@ struct FrameGeometry {
 // `maxDistance` (world units from the near plane) ends the ray early, e.g. at opaque geometry.
 Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3],
              double maxDistance = INFINITY);
+// The same through any point of the image: (px + 0.5, py + 0.5) is pixel (px, py)'s centre.
+Ray subpixelRay(const FrameGeometry& g, double px, double py, const int dims[3],
+                double maxDistance = INFINITY);
 
 } // namespace voxlab::core

@@ -1,5 +1,7 @@
 #include "core/RayCaster.h"
 
+#include "core/ReferenceRender.h"
+
 #include <algorithm>
 #include <cstring>
 #include <cmath>
@@ -10,11 +12,13 @@ namespace voxlab::core {
 // set-up (never a sample) goes through a virtual call.
 struct RayCaster::Bound {
   virtual ~Bound() = default;
-  virtual void buildGradients(GradientVolume& g) const = 0;
+  virtual void buildGradients(GradientVolume& g, GradientFilter filter) const = 0;
   virtual void buildBricks(BrickGrid& b) const = 0;
   virtual void buildBricked() = 0; // the bricked copy trilinear sampling reads
   virtual const void* sampler(Interpolation i) const = 0;
   virtual SegmentFn segment(RenderMode mode, Interpolation i, bool shade) const = 0;
+  virtual bool reference(const RenderParams& p, const FrameGeometry& g, float levoyMax, int x0, int y0, int x1,
+                         int y1, const ReferenceOptions& o, std::uint8_t* image, int stride) const = 0;
   int dims[3] = {0, 0, 0};
   double spacing[3] = {1, 1, 1};
 };
@@ -38,18 +42,33 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
   NearestSampler<T> nearest;
   BrickedVolume<T> bricked;
   BrickedSampler<T> linear;
-  void buildGradients(GradientVolume& g) const override { g.build(view); }
+  CubicSampler<T, CubicKernel::BSpline> bspline;
+  CubicSampler<T, CubicKernel::CatmullRom> catmullRom;
+  void buildGradients(GradientVolume& g, GradientFilter filter) const override { g.build(view, filter); }
   void buildBricks(BrickGrid& b) const override { b.build(view); }
   void buildBricked() override {
     if (bricked.empty()) bricked.build(view);
     linear.b = &bricked;
   }
+  bool reference(const RenderParams& p, const FrameGeometry& g, float levoyMax, int x0, int y0, int x1, int y1,
+                 const ReferenceOptions& o, std::uint8_t* image, int stride) const override {
+    return renderReference(view, p, g, levoyMax, x0, y0, x1, y1, o, image, stride);
+  }
   const void* sampler(Interpolation i) const override {
-    return i == Interpolation::Nearest ? static_cast<const void*>(&nearest) : &linear;
+    switch (i) {
+    case Interpolation::Nearest: return &nearest;
+    case Interpolation::CubicBSpline: return &bspline;
+    case Interpolation::CatmullRom: return &catmullRom;
+    default: return &linear;
+    }
   }
   SegmentFn segment(RenderMode mode, Interpolation i, bool shade) const override {
-    return i == Interpolation::Nearest ? segmentFor<NearestSampler<T>>(mode, shade)
-                                       : segmentFor<BrickedSampler<T>>(mode, shade);
+    switch (i) {
+    case Interpolation::Nearest: return segmentFor<NearestSampler<T>>(mode, shade);
+    case Interpolation::CubicBSpline: return segmentFor<CubicSampler<T, CubicKernel::BSpline>>(mode, shade);
+    case Interpolation::CatmullRom: return segmentFor<CubicSampler<T, CubicKernel::CatmullRom>>(mode, shade);
+    default: return segmentFor<BrickedSampler<T>>(mode, shade);
+    }
   }
 };
 
@@ -66,7 +85,21 @@ std::unique_ptr<RayCaster::Bound> bind(const void* data, const int dims[3], cons
     b->spacing[i] = b->view.spacing[i];
   }
   b->nearest.v = b->view;
+  b->bspline.v = b->view;
+  b->catmullRom.v = b->view;
   return b;
+}
+
+// A fixed offset in [0, 1) per viewport pixel (an integer hash), so jittered images do not
+// depend on tiles or threads and do not flicker between identical frames.
+float jitterOf(int x, int y) {
+  std::uint32_t h = static_cast<std::uint32_t>(x) * 0x9E3779B1u ^ static_cast<std::uint32_t>(y) * 0x85EBCA77u;
+  h ^= h >> 15;
+  h *= 0x2C1B3C6Du;
+  h ^= h >> 12;
+  h *= 0x297A2D39u;
+  h ^= h >> 15;
+  return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
 }
 
 std::uint8_t toByte(float v) {
@@ -111,7 +144,10 @@ bool RayCaster::hasVolume() const { return static_cast<bool>(bound_); }
 
 void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePlan& plan) {
   ctx.params = &p;
-  ctx.stepTable = p.transfer.correctedForStep(params_.step, params_.unitDistance);
+  // Without opacity correction the table's per-unit opacity is used per sample, whatever the
+  // step (the accuracy study's "naive" knob).
+  ctx.stepTable = params_.opacityCorrection ? p.transfer.correctedForStep(params_.step, params_.unitDistance)
+                                            : p.transfer;
   ctx.maxGradient = 0.0f;
   if (gradientsValid_ && p.mode == RenderMode::Levoy) {
     // Levoy's triangle is scaled by the largest gradient the frame can see, which depends on
@@ -127,7 +163,7 @@ void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePla
   if (plan.shading) ctx.shader.setup(p.lighting);
   if (p.mode == RenderMode::Levoy) {
     ctx.levoyStepAlpha.resize(SideContext::kLevoyLut);
-    const double e = params_.unitDistance > 0 ? params_.step / params_.unitDistance : 1.0;
+    const double e = params_.opacityCorrection && params_.unitDistance > 0 ? params_.step / params_.unitDistance : 1.0;
     for (int i = 0; i < SideContext::kLevoyLut; ++i) {
       const double a = static_cast<double>(i) / (SideContext::kLevoyLut - 1);
       ctx.levoyStepAlpha[static_cast<std::size_t>(i)] = a >= 1.0 ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - a, e));
@@ -164,9 +200,12 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   geometry_ = geometry;
   plan_ = makePlan(params_);
   if (!bound_) return;
+  if (plan_.gradientVolume && gradientsValid_ && gradients_.filter() != params_.gradientFilter) {
+    gradientsValid_ = false; // another estimator asked for
+  }
   if (plan_.gradientVolume && !gradientsValid_) {
     levoyMaxValid_ = false;
-    bound_->buildGradients(gradients_);
+    bound_->buildGradients(gradients_, params_.gradientFilter);
     gradientsValid_ = true;
     ++gradientBuilds_;
   }
@@ -184,11 +223,13 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   frame_.step = params_.step;
   frame_.unitDistance = params_.unitDistance;
   frame_.earlyTerminationAlpha = params_.earlyTerminationAlpha;
+  frame_.opacityCorrection = params_.opacityCorrection;
   for (int i = 0; i < 3; ++i) frame_.dims[i] = bound_->dims[i];
   // The slicer's plane: through the volume centre, facing the camera along the centre ray.
   const Ray centre = pixelRay(geometry, geometry.viewportWidth / 2 - geometry.originX,
                               geometry.viewportHeight / 2 - geometry.originY, bound_->dims);
   frame_.sliceNormal = centre.worldDirection;
+  for (int a = 0; a < 3; ++a) frame_.toLight[a] = static_cast<float>(-centre.worldDirection[a]);
   frame_.sliceCenter = geometry.worldCenter;
   prepareSide(front_, params_.front, plan_.front);
   frontFn_ = bound_->segment(params_.front.mode, params_.interpolation, plan_.front.shading);
@@ -232,12 +273,21 @@ Rgba RayCaster::castRay(const Ray& ray) const {
   return {acc.r, acc.g, acc.b, acc.a};
 }
 
+bool RayCaster::renderReferenceTile(const ReferenceOptions& options, int x0, int y0, int x1, int y1,
+                                    std::uint8_t* image, int stride) const {
+  if (!bound_) return false;
+  const float levoyMax = plan_.gradientVolume && gradientsValid_ ? gradients_.maxMagnitude(frame_.normalFromIndex) : 0.0f;
+  return bound_->reference(params_, geometry_, levoyMax, x0, y0, x1, y1, options, image, stride);
+}
+
 void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride) const {
   for (int y = y0; y < y1; ++y) {
     std::uint8_t* row = image + (static_cast<std::size_t>(y) * stride) * 4;
     for (int x = x0; x < x1; ++x) {
       const double limit = depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
-      const Rgba c = castRay(pixelRay(geometry_, x, y, bound_ ? bound_->dims : frame_.dims, limit));
+      Ray ray = pixelRay(geometry_, x, y, bound_ ? bound_->dims : frame_.dims, limit);
+      if (params_.jitter) ray.sampleOffset = jitterOf(x + geometry_.originX, y + geometry_.originY);
+      const Rgba c = castRay(ray);
       std::uint8_t* p = row + static_cast<std::size_t>(x) * 4;
       p[0] = toByte(c.r);
       p[1] = toByte(c.g);

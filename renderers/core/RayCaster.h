@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <memory>
 
+#include "core/CubicSampler.h"
 #include "core/Integrators.h"
 #include "core/Ray.h"
 #include "core/RenderParams.h"
+#include "core/ReferenceRender.h"
 #include "core/RenderPlan.h"
 #include "core/Volume.h"
 
@@ -33,6 +35,11 @@ public:
   // Pixels [x0, x1) x [y0, y1) relative to the geometry's origin, written as premultiplied
   // RGBA8 at image[(y * stride + x) * 4].
   void renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride) const;
+
+  // The converged reference image of the prepared frame (see ReferenceRender.h), same pixel
+  // layout as renderTile(); runs on its own threads. Returns false when cancelled.
+  bool renderReferenceTile(const ReferenceOptions& options, int x0, int y0, int x1, int y1, std::uint8_t* image,
+                           int stride) const;
 
   // Per-pixel ray lengths (world units from the near plane, row-major over the rendered
   // pixels, `stride` per row) where opaque geometry ends the rays; nullptr for none. The

@@ -9,10 +9,20 @@
 namespace voxlab::core {
 
 enum class RenderMode { Slicer, Mip, MinIp, Composite, Isosurface, Levoy };
-enum class Interpolation { Nearest, Trilinear };
+// Reconstruction filters, cheapest first. The cubic ones are for the accuracy study: 64 taps
+// per sample and no empty-space skipping.
+enum class Interpolation { Nearest, Trilinear, CubicBSpline, CatmullRom };
+// Gradient estimators for shading and Levoy's weighting: central differences (Levoy 1988) or
+// central differences of the volume smoothed by [1 2 1]/4 across the other two axes (the 3D
+// Sobel operator, normalised to the same units), which suppresses noise at a cost in detail.
+enum class GradientFilter { Central, Sobel };
 
 const char* modeName(RenderMode mode);                     // "composite"
 bool parseMode(const std::string& name, RenderMode& mode); // accepts the names above
+const char* interpolationName(Interpolation i);            // "nearest", "linear", "bspline", "catmull-rom"
+bool parseInterpolation(const std::string& name, Interpolation& i);
+const char* gradientFilterName(GradientFilter g);          // "central", "sobel"
+bool parseGradientFilter(const std::string& name, GradientFilter& g);
 
 struct Lighting {
   bool shade = false; // Phong shading for iso, composite and Levoy; ignored elsewhere
@@ -58,6 +68,14 @@ struct RenderParams {
   double unitDistance = 1.0;  // world length the table opacities refer to
   float earlyTerminationAlpha = 0.99f; // stop a ray once it is this opaque (not in MIP/MinIP)
   bool skipEmptySpace = true;
+  // Accuracy knobs (issue 5). Opacity correction turns the per-unit-distance opacities into
+  // per-step ones (off: the table's opacity is used per sample whatever the step, as a naive
+  // caster does). Jitter moves each pixel's compositing samples by a fixed per-pixel fraction
+  // of the step (a hash of the pixel, so images stay independent of threads), trading
+  // wood-grain aliasing for noise.
+  GradientFilter gradientFilter = GradientFilter::Central;
+  bool opacityCorrection = true;
+  bool jitter = false;
 };
 
 } // namespace voxlab::core

@@ -27,6 +27,35 @@ bool parseMode(const std::string& name, RenderMode& mode) {
   return false;
 }
 
+const char* interpolationName(Interpolation i) {
+  switch (i) {
+  case Interpolation::Nearest: return "nearest";
+  case Interpolation::Trilinear: return "linear";
+  case Interpolation::CubicBSpline: return "bspline";
+  case Interpolation::CatmullRom: return "catmull-rom";
+  }
+  return "?";
+}
+
+bool parseInterpolation(const std::string& name, Interpolation& i) {
+  for (Interpolation c : {Interpolation::Nearest, Interpolation::Trilinear, Interpolation::CubicBSpline,
+                          Interpolation::CatmullRom}) {
+    if (name == interpolationName(c)) {
+      i = c;
+      return true;
+    }
+  }
+  return false;
+}
+
+const char* gradientFilterName(GradientFilter g) { return g == GradientFilter::Sobel ? "sobel" : "central"; }
+
+bool parseGradientFilter(const std::string& name, GradientFilter& g) {
+  if (name != "central" && name != "sobel") return false;
+  g = name == "sobel" ? GradientFilter::Sobel : GradientFilter::Central;
+  return true;
+}
+
 bool modeCanShade(RenderMode mode) {
   return mode == RenderMode::Composite || mode == RenderMode::Isosurface ||
          mode == RenderMode::Levoy;
@@ -39,7 +68,9 @@ SidePlan planSide(const SideParams& s, const RenderParams& p) {
   out.shading = s.lighting.shade && modeCanShade(s.mode);
   out.gradients = out.shading || s.mode == RenderMode::Levoy;
   out.earlyTermination = s.mode == RenderMode::Composite || s.mode == RenderMode::Levoy;
-  out.emptySpaceSkipping = p.skipEmptySpace && s.mode != RenderMode::Slicer;
+  // Brick ranges bound nearest and trilinear samples only (cubic taps reach past the cell).
+  const bool bounded = p.interpolation == Interpolation::Nearest || p.interpolation == Interpolation::Trilinear;
+  out.emptySpaceSkipping = p.skipEmptySpace && bounded && s.mode != RenderMode::Slicer;
   return out;
 }
 
@@ -59,6 +90,9 @@ RenderPlan makePlan(const RenderParams& p) {
   plan.gradientVolume = plan.front.gradients || (plan.cutPlane && plan.back.gradients);
   plan.brickGrid = plan.front.emptySpaceSkipping || (plan.cutPlane && plan.back.emptySpaceSkipping);
   plan.interpolation = p.interpolation;
+  plan.gradientFilter = p.gradientFilter;
+  plan.opacityCorrection = p.opacityCorrection;
+  plan.jitter = p.jitter;
   plan.step = p.step;
   return plan;
 }
@@ -71,10 +105,17 @@ std::string RenderPlan::describe() const {
   } else {
     o << "cutting plane: off, no plane test\n";
   }
-  o << "gradient volume: " << (gradientVolume ? "built (central differences)" : "not built") << "\n"
+  o << "gradient volume: "
+    << (gradientVolume ? (gradientFilter == GradientFilter::Sobel ? "built (Sobel)" : "built (central differences)")
+                       : "not built")
+    << "\n"
     << "min/max bricks: " << (brickGrid ? "built" : "not built") << "\n"
-    << "interpolation: " << (interpolation == Interpolation::Trilinear ? "trilinear" : "nearest")
+    << "interpolation: " << (interpolation == Interpolation::Trilinear ? "trilinear" : interpolationName(interpolation))
     << ", step " << step << " world units\n";
+  if (!opacityCorrection || jitter) {
+    o << "accuracy knobs:" << (opacityCorrection ? "" : " no opacity correction") << (jitter ? " jittered samples" : "")
+      << "\n";
+  }
   return o.str();
 }
 

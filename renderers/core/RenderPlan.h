@@ -24,6 +24,9 @@ struct RenderPlan {
   bool gradientVolume = false;
   bool brickGrid = false;
   Interpolation interpolation = Interpolation::Trilinear;
+  GradientFilter gradientFilter = GradientFilter::Central;
+  bool opacityCorrection = true;
+  bool jitter = false;
   double step = 1.0;
 
   std::string describe() const; // one line per decision

@@ -228,9 +228,11 @@ TEST_CASE("the integrators' headlight shader equals Blinn-Phong with light at th
 }
 
 TEST_CASE("shaded compositing lights samples by the world-space gradient", "[core][shading]") {
-  // f = z, gradient (0, 0, 1): a ray along -z looks straight down the normal (headlight), so
-  // every sample is lit by ka + kd + ks: colour 0.5 * 0.8 + 0.2 = 0.6 premultiplied by alpha.
-  // Tilted 60 degrees from the normal: 0.5 (0.1 + 0.35) + 0.2 / 1024. Tolerance 1e-6.
+  // f = z, gradient (0, 0, 1). The light is a directional headlight along the camera axis
+  // (FrameGeometry{} looks along +z), as VTK's default light: every sample faces it, whatever
+  // the ray, and is lit by ka + kd + ks: colour 0.5 * 0.8 + 0.2 = 0.6 premultiplied by alpha.
+  // With the camera axis tilted 60 degrees from the normal: 0.5 (0.1 + 0.35) + 0.2 / 1024, for
+  // any ray. Tolerance 1e-6.
   const Grid<float> g = makeGrid<float>(12, 12, 12, [](int, int, int z) { return z; });
   RayCaster rc;
   bind(rc, g);
@@ -242,8 +244,16 @@ TEST_CASE("shaded compositing lights samples by the world-space gradient", "[cor
   CHECK_THAT(down.a, WithinAbs(beerLambert(0.2, 11.0), 2e-6));
   CHECK_THAT(down.r, WithinAbs(0.6 * down.a, 1e-6));
   const double s60 = std::sqrt(3.0) / 2.0;
-  const Rgba tilted = rc.castRay(makeRay({2.0, 5.5, 11}, {s60, 0, -0.5}, g.dims));
-  CHECK_THAT(tilted.r, WithinAbs((0.5 * 0.45 + 0.2 / 1024.0) * tilted.a, 1e-6));
+  const Rgba tiltedRay = rc.castRay(makeRay({2.0, 5.5, 11}, {s60, 0, -0.5}, g.dims));
+  CHECK_THAT(tiltedRay.r, WithinAbs(0.6 * tiltedRay.a, 1e-6)); // the light does not follow the ray
+  FrameGeometry tiltedCamera; // camera axis rotated 60 degrees about y: ndc z -> (s60, 0, 0.5)
+  const double rot[16] = {0.5, 0, s60, 0, 0, 1, 0, 0, -s60, 0, 0.5, 0, 0, 0, 0, 1};
+  for (int i = 0; i < 16; ++i) tiltedCamera.worldFromNdc.m[i] = rot[i];
+  rc.prepare(p, tiltedCamera);
+  for (const Ray& r : {makeRay({5.5, 5.5, 20}, {0, 0, -1}, g.dims), makeRay({2.0, 5.5, 11}, {s60, 0, -0.5}, g.dims)}) {
+    const Rgba c = rc.castRay(r);
+    CHECK_THAT(c.r, WithinAbs((0.5 * 0.45 + 0.2 / 1024.0) * c.a, 1e-6));
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
