@@ -6,6 +6,8 @@
 #include <vtkColorTransferFunction.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkPiecewiseFunction.h>
@@ -144,14 +146,20 @@ core::RenderParams RayCastMapper::BuildParams(vtkVolume* vol, bool interactive) 
   p.interpolation = prop->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
                         ? core::Interpolation::Nearest
                         : core::Interpolation::Trilinear;
+  if (t.interpolation) p.interpolation = *t.interpolation;
+  p.gradientFilter = t.gradientFilter;
+  p.opacityCorrection = t.opacityCorrection;
+  p.jitter = t.jitter;
   p.earlyTerminationAlpha = t.earlyTerminationAlpha;
   p.skipEmptySpace = t.skipEmptySpace;
-  auto lighting = [](vtkVolumeProperty* q) {
+  auto lighting = [this](vtkVolumeProperty* q) {
     core::Lighting l;
     l.shade = q->GetShade(0) != 0;
-    l.ambient = static_cast<float>(q->GetAmbient(0));
-    l.diffuse = static_cast<float>(q->GetDiffuse(0));
-    l.specular = static_cast<float>(q->GetSpecular(0));
+    // Material coefficients times the light's colours and intensity, as VTK's shaders take
+    // them (the renderer's default headlight has a black ambient colour).
+    l.ambient = static_cast<float>(q->GetAmbient(0) * this->LightScale[0]);
+    l.diffuse = static_cast<float>(q->GetDiffuse(0) * this->LightScale[1]);
+    l.specular = static_cast<float>(q->GetSpecular(0) * this->LightScale[2]);
     l.specularPower = static_cast<float>(q->GetSpecularPower(0));
     return l;
   };
@@ -256,6 +264,7 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   g.originY = y0;
   const int iw = x1 - x0, ih = y1 - y0;
 
+  this->ReadLights(ren);
   this->Caster->prepare(this->BuildParams(vol, interactive), g);
   this->ComputeDepthLimits(ren, g, x0, y0, iw, ih, factor);
   this->PlanDescription = this->Caster->plan().describe();
@@ -271,7 +280,15 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       }
     });
   };
-  if (this->TechniqueSettings.threads > 0) {
+  if (this->TechniqueSettings.reference) {
+    core::ReferenceOptions o;
+    o.supersample = this->TechniqueSettings.referenceSupersample;
+    o.stepScale = this->TechniqueSettings.referenceStepScale;
+    o.field = this->TechniqueSettings.referenceField;
+    o.progress = this->TechniqueSettings.referenceProgress;
+    o.threads = this->TechniqueSettings.threads;
+    this->LastReferenceComplete = caster.renderReferenceTile(o, 0, 0, iw, ih, image, iw);
+  } else if (this->TechniqueSettings.threads > 0) {
     vtkSMPTools::LocalScope(vtkSMPTools::Config{this->TechniqueSettings.threads}, castTiles);
   } else {
     castTiles();
@@ -283,6 +300,24 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   this->LastInteractive = interactive;
   this->LastRenderMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
   this->TimeToDraw = this->LastRenderMs / 1000.0;
+}
+
+void RayCastMapper::ReadLights(vtkRenderer* ren) {
+  // The first switched-on light (VTK's default: a white headlight, black ambient colour);
+  // none: plain coefficients. Colours count by their mean.
+  this->LightScale[0] = this->LightScale[1] = this->LightScale[2] = 1.0;
+  vtkLightCollection* lights = ren ? ren->GetLights() : nullptr;
+  if (!lights) return;
+  lights->InitTraversal();
+  for (vtkLight* l = lights->GetNextItem(); l; l = lights->GetNextItem()) {
+    if (!l->GetSwitch()) continue;
+    auto mean = [](const double* c) { return (c[0] + c[1] + c[2]) / 3.0; };
+    const double i = l->GetIntensity();
+    this->LightScale[0] = i * mean(l->GetAmbientColor());
+    this->LightScale[1] = i * mean(l->GetDiffuseColor());
+    this->LightScale[2] = i * mean(l->GetSpecularColor());
+    return;
+  }
 }
 
 void RayCastMapper::ComputeDepthLimits(vtkRenderer* ren, const core::FrameGeometry& g, int x0, int y0,

@@ -36,6 +36,8 @@ public:
   std::string GetPlanDescription() const { return PlanDescription; }
   double GetLastRenderMs() const { return LastRenderMs; }
   bool GetLastFrameInteractive() const { return LastInteractive; }
+  // False when the last reference render (Technique::reference) was cancelled.
+  bool GetLastReferenceComplete() const { return LastReferenceComplete; }
 
   // The parameters the next frame would use, for tests and the CLI.
   core::RenderParams BuildParams(vtkVolume* vol, bool interactive) const;
@@ -51,7 +53,11 @@ private:
   void ComputeDepthLimits(vtkRenderer* ren, const core::FrameGeometry& g, int x0, int y0, int iw,
                           int ih, int factor);
 
+  void ReadLights(vtkRenderer* ren); // LightScale from the renderer's first light
+
   Technique TechniqueSettings;
+  double LightScale[3] = {1, 1, 1}; // ambient, diffuse, specular multipliers of the light
+  bool LastReferenceComplete = true;
   std::unique_ptr<core::RayCaster> Caster;
   vtkRayCastImageDisplayHelper* Display = nullptr;
   std::vector<unsigned char> Image;

@@ -4,6 +4,7 @@
 // sample distance) and ignore the rest.
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -48,6 +49,18 @@ struct Technique {
   SideLook back;
   // Colour, opacity and shading behind the plane; null: the volume's own property.
   vtkSmartPointer<vtkVolumeProperty> backProperty;
+  // Accuracy knobs (issue 5), our mapper only. Empty interpolation: the property's type.
+  std::optional<core::Interpolation> interpolation;
+  core::GradientFilter gradientFilter = core::GradientFilter::Central;
+  bool opacityCorrection = true;
+  bool jitter = false;
+  // Render the converged reference image instead of the fast one (core/ReferenceRender.h):
+  // slow, for the accuracy study and the window's reference button.
+  bool reference = false;
+  int referenceSupersample = 3;
+  double referenceStepScale = 0.125;
+  std::function<double(double, double, double)> referenceField; // exact field, index space
+  std::function<bool(double)> referenceProgress;                 // fraction done; false cancels
 };
 
 // Applies what a mapper understands of the technique. Returns false when the mapper has no
