@@ -21,7 +21,7 @@ set(VOXLAB_VTK_MODULES
   IOImage IOXML IOLegacy IOXMLParser IOCore
   ImagingCore ImagingSources
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 RenderingUI
-  RenderingFreeType RenderingAnnotation InteractionStyle FiltersCore FiltersSources)
+  RenderingFreeType RenderingAnnotation InteractionStyle InteractionWidgets FiltersCore FiltersSources)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${VOXLAB_VTK_MODULES})
 find_package(DICOM REQUIRED) # vtk-dicom (libvtk-dicom-dev), GDCM-backed
 find_package(ZLIB REQUIRED)

@@ -2,6 +2,7 @@
 add_library(voxlab_ui STATIC
   ComparisonView.cpp
   CutPlaneDock.cpp
+  CutPlaneWidget.cpp
   HistogramWidget.cpp
   InfoDock.cpp
   LevoyDock.cpp

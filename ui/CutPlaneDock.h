@@ -1,8 +1,7 @@
 #pragma once
 // Dock for the cutting plane: on/off, normal and offset (undoable), and per side of the view
 // and of the plane the mode, the iso value and colour and which transfer function applies.
-// The plane is edited as numbers only: vtkImplicitPlaneWidget2 needs VTK's interactor to own
-// the mouse, which our Qt 6 bridge shares with the camera style.
+// The same plane is drawn and dragged in the left view by CutPlaneWidget.
 #include <QDockWidget>
 
 #include <functional>

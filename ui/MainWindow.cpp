@@ -5,6 +5,7 @@
 #include "DicomSeries.h"
 #include "Document.h"
 #include "CutPlaneDock.h"
+#include "CutPlaneWidget.h"
 #include "InfoDock.h"
 #include "LevoyDock.h"
 #include "RenderSettingsDock.h"
@@ -161,6 +162,13 @@ void MainWindow::buildMenus() {
                         [this, p] { view_->pan(p.dx, p.dy); });
   }
   viewMenu->addSeparator();
+  QAction* planeWidget = viewMenu->addAction(tr("Cutting &Plane Widget"), QKeySequence(tr("P")), this, [this](bool on) {
+    planeWidget_->setShown(on);
+    if (options_.screenshot.isEmpty()) QSettings().setValue("view/planeWidget", on);
+  });
+  planeWidget->setCheckable(true);
+  planeWidget->setChecked(planeWidget_->shown());
+  planeWidget->setObjectName("actionPlaneWidget");
   QMenu* docks = viewMenu->addMenu(tr("&Docks"));
   int dockKey = 3;
   for (QDockWidget* d : std::initializer_list<QDockWidget*>{info_, tfDock_, levoyDock_, planeDock_, settingsDock_}) {
@@ -440,6 +448,7 @@ void MainWindow::showShortcuts() {
          "<tr><td>Ctrl+S, Ctrl+Alt+O</td><td>save session, open session</td></tr>"
          "<tr><td>Ctrl+Z, Ctrl+Shift+Z</td><td>undo, redo transfer-function and plane edits</td></tr>"
          "<tr><td>Ctrl+3 … Ctrl+7</td><td>show or hide the docks</td></tr>"
+         "<tr><td>P</td><td>show or hide the cutting-plane widget (drag the plane or its arrow)</td></tr>"
          "</table>"));
 }
 

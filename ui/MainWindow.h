@@ -23,6 +23,7 @@ class ComparisonView;
 class Document;
 class InfoDock;
 class CutPlaneDock;
+class CutPlaneWidget;
 class LevoyDock;
 class RenderSettingsDock;
 class TransferFunctionDock;
@@ -53,6 +54,7 @@ public:
   LevoyDock* levoyDock() const { return levoyDock_; }
   CutPlaneDock* planeDock() const { return planeDock_; }
   RenderSettingsDock* settingsDock() const { return settingsDock_; }
+  CutPlaneWidget* planeWidget() const { return planeWidget_; }
 
   // What File > Save Session writes: the document's settings, the data source, the camera
   // and the layout.
@@ -100,6 +102,7 @@ private:
   LevoyDock* levoyDock_ = nullptr;
   CutPlaneDock* planeDock_ = nullptr;
   RenderSettingsDock* settingsDock_ = nullptr;
+  CutPlaneWidget* planeWidget_ = nullptr;
   std::optional<Session> pendingSession_;
   QMenu* recentMenu_ = nullptr;
   QMenu* presetMenu_ = nullptr;

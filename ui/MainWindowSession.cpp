@@ -4,6 +4,7 @@
 
 #include "ComparisonView.h"
 #include "CutPlaneDock.h"
+#include "CutPlaneWidget.h"
 #include "Document.h"
 #include "InfoDock.h"
 #include "LevoyDock.h"
@@ -30,6 +31,8 @@ void MainWindow::buildDocks() {
   levoyDock_ = new LevoyDock(document_, undo_, this);
   planeDock_ = new CutPlaneDock(document_, undo_, this);
   settingsDock_ = new RenderSettingsDock(document_, this);
+  planeWidget_ = new CutPlaneWidget(view_, document_, undo_, this);
+  planeWidget_->setShown(QSettings().value("view/planeWidget", true).toBool());
   // Editors on the right beside the volume info, settings and plane on the left; tabs keep the
   // window within a 1280 x 800 screen.
   tabifyDockWidget(info_, tfDock_);

@@ -169,6 +169,11 @@ void TransferFunctionDock::setWhich(TransferChoice which) {
 
 void TransferFunctionDock::refresh() {
   if (dragKey_ < 0) editor_->setFunction(document_->session().tf(which()));
+  {
+    const QSignalBlocker blockPresets(presets_);
+    const int preset = presets_->findData(QString::fromStdString(document_->presetId()));
+    if (preset >= 0) presets_->setCurrentIndex(preset);
+  }
   const QSignalBlocker block(position_);
   position_->setRange(document_->valueMin(), document_->valueMax());
   refreshNumbers();

@@ -3,6 +3,7 @@
 // the exact image; a saved session reopens to the same image and renders headless to it.
 #include "ComparisonView.h"
 #include "CutPlaneDock.h"
+#include "CutPlaneWidget.h"
 #include "Document.h"
 #include "LevoyDock.h"
 #include "LevoyTriangleEditor.h"
@@ -24,6 +25,10 @@
 #include <QPushButton>
 #include <QTest>
 #include <QUndoStack>
+
+#include <vtkCommand.h>
+#include <vtkImplicitPlaneRepresentation.h>
+#include <vtkImplicitPlaneWidget2.h>
 
 #include <cmath>
 
@@ -145,6 +150,25 @@ TEST_CASE("each dock edits the rendered image, undo and redo and sessions reprod
   child<QAction>(window, "actionUndo")->trigger();
   CHECK(doc->session().plane.offset == 0.0);
   CHECK(meanAbsDiff(cut, shot()) < kSame);
+  // The widget in the 3D view shows the plane and moving it is an undoable plane edit.
+  vtkImplicitPlaneWidget2* widget = window.planeWidget()->widget();
+  REQUIRE(widget->GetEnabled() == 1);
+  auto* rep = vtkImplicitPlaneRepresentation::SafeDownCast(widget->GetRepresentation());
+  REQUIRE(rep != nullptr);
+  double origin[3];
+  rep->GetOrigin(origin);
+  const double centre = 0.5 * (doc->volume().info.dims[2] - 1) * doc->volume().info.spacing[2] + doc->volume().info.origin[2];
+  CHECK_THAT(origin[2], Catch::Matchers::WithinAbs(centre, 1e-9)); // the default normal is +z, offset 0
+  origin[2] += 4.0;
+  rep->SetOrigin(origin);
+  widget->InvokeEvent(vtkCommand::StartInteractionEvent);
+  widget->InvokeEvent(vtkCommand::InteractionEvent);
+  widget->InvokeEvent(vtkCommand::EndInteractionEvent);
+  CHECK_THAT(doc->session().plane.offset, Catch::Matchers::WithinAbs(4.0, 1e-9));
+  child<QAction>(window, "actionUndo")->trigger();
+  CHECK(doc->session().plane.offset == 0.0);
+  rep->GetOrigin(origin);
+  CHECK_THAT(origin[2], Catch::Matchers::WithinAbs(centre, 1e-9));
 
   // Levoy's triangle: that side in Levoy mode, then the apex dragged with the mouse.
   selectData(child<QComboBox>(window, "planeMode"), static_cast<int>(core::RenderMode::Composite));
@@ -185,7 +209,11 @@ TEST_CASE("each dock edits the rendered image, undo and redo and sessions reprod
   CHECK(doc->session().sides[1] == savedSession.sides[1]);
   CHECK(doc->session().transfer[0] == savedSession.transfer[0]);
   const QImage reopened = window.view()->grab(ScreenshotScope::WholeView);
-  CHECK(meanAbsDiff(saved, reopened) < kSame);
+  // The volume is bit-identical; the plane widget's lines may land a pixel apart.
+  const int w2 = saved.width() / 2;
+  CHECK(meanAbsDiff(saved.copy(w2, 0, saved.width() - w2, saved.height()),
+                    reopened.copy(w2, 0, reopened.width() - w2, reopened.height())) < kSame);
+  CHECK(meanAbsDiff(saved, reopened) < 0.01);
   reopened.save(kOut + "/ui_session_window.png");
 
   Session fromFile;
@@ -193,12 +221,18 @@ TEST_CASE("each dock edits the rendered image, undo and redo and sessions reprod
   const OffscreenResult headless = renderSession(fromFile, doc->volume(), reopened.width(), reopened.height());
   REQUIRE(headless.ok);
   const QImage offscreen = QImage(headless.image.pixels.data(), headless.image.width, headless.image.height,
-                                  headless.image.width * 3, QImage::Format_RGB888).mirrored(false, true);
+                                  headless.image.width * 3, QImage::Format_RGB888)
+                               .mirrored(false, true)
+                               .convertToFormat(reopened.format());
   offscreen.save(kOut + "/ui_session_headless.png");
-  // The window blits VTK's frame through Qt; text labels are the only pixels drawn differently.
-  constexpr double kHeadlessSame = 1.0;
-  INFO("window vs headless: mean |difference| " << meanAbsDiff(reopened, offscreen.convertToFormat(reopened.format())));
-  CHECK(meanAbsDiff(reopened, offscreen.convertToFormat(reopened.format())) < kHeadlessSame);
+  // The right halves: the left one also shows the plane widget, which headless renders leave out.
+  const int half = reopened.width() / 2;
+  const QImage windowRight = reopened.copy(half, 0, reopened.width() - half, reopened.height());
+  const QImage headlessRight = offscreen.copy(half, 0, offscreen.width() - half, offscreen.height());
+  constexpr double kHeadlessSame = 0.5;
+  INFO("window vs headless (right half): mean |difference| " << meanAbsDiff(windowRight, headlessRight));
+  CHECK(meanAbsDiff(windowRight, headlessRight) < kHeadlessSame);
+  CHECK(stddevOfLuma(windowRight) > 5.0);
 
   // A broken session changes nothing.
   QFile broken(kOut + "/ui_broken_session.json");

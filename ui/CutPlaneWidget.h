@@ -1,0 +1,44 @@
+#pragma once
+// The cutting plane drawn in the left 3D view as vtkImplicitPlaneWidget2: drag the plane to move
+// it along its normal, drag the arrow to tilt it. It follows the document (dock edits, undo) and
+// pushes its own drags as undoable plane edits, one step per drag, at interactive quality.
+#include <QObject>
+
+#include <vtkSmartPointer.h>
+
+class QUndoStack;
+class vtkImplicitPlaneRepresentation;
+class vtkImplicitPlaneWidget2;
+
+namespace voxlab {
+
+class ComparisonView;
+class Document;
+
+class CutPlaneWidget : public QObject {
+  Q_OBJECT
+public:
+  CutPlaneWidget(ComparisonView* view, Document* document, QUndoStack* undo, QObject* parent = nullptr);
+  ~CutPlaneWidget() override;
+
+  // The user's choice (View > Plane Widget); the widget shows only while the plane is on too.
+  void setShown(bool shown);
+  bool shown() const { return shown_; }
+  vtkImplicitPlaneWidget2* widget() const;
+
+private:
+  void place();    // fits the widget to the volume's bounds
+  void follow();   // document -> widget
+  void onDrag();   // widget -> document
+  void volumeCentre(double c[3]) const;
+
+  ComparisonView* view_;
+  Document* document_;
+  QUndoStack* undo_;
+  vtkSmartPointer<vtkImplicitPlaneRepresentation> rep_;
+  vtkSmartPointer<vtkImplicitPlaneWidget2> widget_;
+  bool shown_ = true;
+  int dragKey_ = -1;
+};
+
+} // namespace voxlab
