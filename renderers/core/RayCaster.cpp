@@ -175,7 +175,7 @@ void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePla
   }
   auto canSee = [&](float lo, float hi) {
     switch (p.mode) {
-    case RenderMode::Composite: return ctx.stepTable.maxOpacity(lo, hi) > 0.0f;
+    case RenderMode::Composite: return ctx.stepTable.anyOpacity(lo, hi);
     case RenderMode::Isosurface: return lo <= p.iso.value && p.iso.value <= hi;
     case RenderMode::Levoy:
       return p.levoy.color.a > 0.0f && lo <= p.levoy.baseIntensity + p.levoy.radius &&

@@ -12,6 +12,26 @@ TransferTable::TransferTable(double lo, double hi, std::vector<Rgba> entries)
   }
   last_ = static_cast<float>(entries_.size() - 1);
   scale_ = hi > lo ? static_cast<float>(last_ / (hi - lo)) : 0.0f;
+  countVisible();
+}
+
+void TransferTable::countVisible() {
+  visibleBefore_.assign(entries_.size() + 1, 0);
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    visibleBefore_[i + 1] = visibleBefore_[i] + (entries_[i].a > 0.0f ? 1u : 0u);
+  }
+}
+
+bool TransferTable::anyOpacity(float vlo, float vhi) const {
+  if (!(vlo <= vhi)) return entries_.front().a > 0.0f; // NaN-only brick
+  const std::size_t i = entryIndex(vlo, false), e = entryIndex(vhi, true);
+  return visibleBefore_[e + 1] > visibleBefore_[i];
+}
+
+std::size_t TransferTable::entryIndex(float v, bool up) const {
+  float x = (v - static_cast<float>(lo_)) * scale_;
+  x = std::clamp(x, 0.0f, last_);
+  return static_cast<std::size_t>(up ? std::ceil(x) : std::floor(x));
 }
 
 TransferTable TransferTable::correctedForStep(double step, double unitDistance) const {
@@ -21,20 +41,16 @@ TransferTable TransferTable::correctedForStep(double step, double unitDistance) 
     const double a = std::clamp(static_cast<double>(e.a), 0.0, 1.0);
     e.a = a >= 1.0 ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - a, exponent));
   }
+  t.countVisible();
   return t;
 }
 
 float TransferTable::maxOpacity(float vlo, float vhi) const {
-  auto index = [&](float v, bool up) {
-    float x = (v - static_cast<float>(lo_)) * scale_;
-    x = std::clamp(x, 0.0f, last_);
-    return static_cast<std::size_t>(up ? std::ceil(x) : std::floor(x));
-  };
   if (!(vlo <= vhi)) { // NaN-only brick
     return entries_.front().a;
   }
   float m = 0.0f;
-  for (std::size_t i = index(vlo, false), e = index(vhi, true); i <= e; ++i) {
+  for (std::size_t i = entryIndex(vlo, false), e = entryIndex(vhi, true); i <= e; ++i) {
     m = std::max(m, entries_[i].a);
   }
   return m;

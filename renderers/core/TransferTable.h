@@ -3,6 +3,8 @@
 // Opacities are per `unitDistance` of world length (VTK's scalar opacity unit distance); the
 // table for a frame is corrected once for that frame's step, so the sample loop does one lookup
 // and no pow().
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace voxlab::core {
@@ -32,6 +34,9 @@ public:
   // Largest opacity over the entries covering [vlo, vhi]: used to decide whether a brick of
   // the volume can contribute at all.
   float maxOpacity(float vlo, float vhi) const;
+  // Whether any entry covering [vlo, vhi] has opacity > 0: the same answer as
+  // maxOpacity(vlo, vhi) > 0 in constant time (prefix counts), for the per-frame brick tests.
+  bool anyOpacity(float vlo, float vhi) const;
 
   bool empty() const { return entries_.empty(); }
   double lo() const { return lo_; }
@@ -40,9 +45,12 @@ public:
   const std::vector<Rgba>& entries() const { return entries_; }
 
 private:
+  void countVisible();
+  std::size_t entryIndex(float v, bool up) const;
   double lo_ = 0, hi_ = 1;
   float scale_ = 0, last_ = 0;
   std::vector<Rgba> entries_{Rgba{}};
+  std::vector<std::uint32_t> visibleBefore_{0, 0}; // entries with opacity > 0 before index i
 };
 
 } // namespace voxlab::core

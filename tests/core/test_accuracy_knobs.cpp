@@ -235,3 +235,25 @@ TEST_CASE("against the exact Marschner-Lobb reference, error falls as the step s
   CHECK(cr > sh + 1.0);
   CHECK(cr > nn + 0.3);
 }
+
+TEST_CASE("anyOpacity answers maxOpacity > 0 for every value range", "[core][transfer]") {
+  // The per-frame brick test uses the constant-time prefix count; it must agree with the scan
+  // on tables with isolated visible entries, at their edges and for reversed (NaN) ranges.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-10.0f, 110.0f);
+  for (int variant = 0; variant < 3; ++variant) {
+    const TransferTable t = makeTable(0.0, 100.0, 201, [&](double v) {
+      const bool on = variant == 0 ? (v > 40 && v < 41) : (variant == 1 ? v == 100.0 : false);
+      return Rgba{1, 1, 1, on ? 0.3f : 0.0f};
+    });
+    for (const TransferTable& table : {t, t.correctedForStep(0.5, 1.0)}) {
+      for (int i = 0; i < 2000; ++i) {
+        float a = u(rng), b = u(rng);
+        if (a > b) std::swap(a, b);
+        INFO("variant " << variant << " range " << a << " .. " << b);
+        CHECK(table.anyOpacity(a, b) == (table.maxOpacity(a, b) > 0.0f));
+      }
+      CHECK(table.anyOpacity(NAN, NAN) == (table.maxOpacity(NAN, NAN) > 0.0f));
+    }
+  }
+}
