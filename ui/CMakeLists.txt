@@ -8,6 +8,8 @@ add_library(voxlab_ui STATIC
   LevoyDock.cpp
   LevoyTriangleEditor.cpp
   MainWindow.cpp
+  MainWindowMenus.cpp
+  MainWindowScreenshots.cpp
   MainWindowSession.cpp
   RenderSettingsDock.cpp
   ScreenshotDialog.cpp

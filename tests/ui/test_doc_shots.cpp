@@ -39,18 +39,8 @@ TEST_CASE("docs/ui.md screenshots", "[.docs]") {
   const QString dir = env.isEmpty() ? QString::fromUtf8(VOXLAB_TEST_OUTPUT) + "/docs" : QString::fromUtf8(env);
   QDir().mkpath(dir);
   QSettings().clear(); // the default layout, not the one another test left behind
-  WindowOptions options;
-  options.leftMapper = "voxlab";
-  options.rightMapper = "voxlab";
-  options.leftMode = "composite";
-  options.rightMode = "composite";
-  MainWindow window(options);
-  window.resize(1280, 800);
-  window.show();
-  QSignalSpy loaded(&window, &MainWindow::loadFinished);
-  window.openDefault(); // the head CT, or Marschner-Lobb when it is missing
-  REQUIRE(waitFor(loaded, 120000));
-  REQUIRE(loaded.takeFirst().at(0).toBool());
+  MainWindow window(cpuWindowOptions());
+  REQUIRE(showAndLoad(window, {1280, 800}, {})); // the head CT, or Marschner-Lobb when it is missing
   Document* doc = window.document();
   REQUIRE(doc->applyPreset("ct-bone"));
   Session s = doc->session();

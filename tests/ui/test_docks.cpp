@@ -29,6 +29,7 @@
 #include <vtkCommand.h>
 #include <vtkImplicitPlaneRepresentation.h>
 #include <vtkImplicitPlaneWidget2.h>
+#include <vtkRenderer.h>
 
 #include <cmath>
 
@@ -58,18 +59,9 @@ void selectData(QComboBox* combo, int data) { combo->setCurrentIndex(combo->find
 
 TEST_CASE("each dock edits the rendered image, undo and redo and sessions reproduce it", "[ui][gl][docks]") {
   app();
-  WindowOptions options;
-  options.leftMapper = "voxlab"; // CPU on both sides: identical settings give identical pixels
-  options.rightMapper = "voxlab";
-  options.leftMode = "composite";
-  options.rightMode = "composite";
-  MainWindow window(options);
-  window.resize(1280, 800);
-  window.show();
+  MainWindow window(cpuWindowOptions());
+  REQUIRE(showAndLoad(window, {1280, 800}, "generated:marschner-lobb:48"));
   QSignalSpy loaded(&window, &MainWindow::loadFinished);
-  window.openSource("generated:marschner-lobb:48");
-  REQUIRE(waitFor(loaded, 30000));
-  REQUIRE(loaded.takeFirst().at(0).toBool());
   Document* doc = window.document();
   QUndoStack* undo = window.undoStack();
   auto shot = [&] { return window.view()->grab(ScreenshotScope::LeftSide); };
@@ -201,7 +193,6 @@ TEST_CASE("each dock edits the rendered image, undo and redo and sessions reprod
   child<QCheckBox>(window, "planeEnabled")->setChecked(false);
   selectData(child<QComboBox>(window, "settingsMode"), static_cast<int>(core::RenderMode::Mip));
   CHECK(meanAbsDiff(saved, window.view()->grab(ScreenshotScope::WholeView)) > kChanged);
-  loaded.clear();
   REQUIRE(window.openSession(path, error));
   REQUIRE(waitFor(loaded, 30000));
   CHECK(doc->session().plane == savedSession.plane);
@@ -244,4 +235,40 @@ TEST_CASE("each dock edits the rendered image, undo and redo and sessions reprod
   CHECK(error.contains("ui_broken_session.json"));
   CHECK(doc->session().sides[0] == beforeBroken.sides[0]);
   CHECK(doc->session().plane == beforeBroken.plane);
+}
+
+TEST_CASE("the plane widget in the 3D view follows the mouse", "[ui][gl][docks]") {
+  app();
+  WindowOptions options = cpuWindowOptions();
+  options.single = true;
+  MainWindow window(options);
+  REQUIRE(showAndLoad(window, {1000, 700}, "generated:sphere:48"));
+  Document* doc = window.document();
+  CutPlaneSettings plane;
+  plane.enabled = true;
+  plane.setNormal(1, 0, 1); // tilted towards the default camera on +z, so the plane faces it
+  doc->setPlane(plane);
+  VtkViewport* viewport = window.view()->viewport();
+  window.view()->grab(ScreenshotScope::WholeView); // renders, which builds the widget's geometry
+  auto* rep = vtkImplicitPlaneRepresentation::SafeDownCast(window.planeWidget()->widget()->GetRepresentation());
+  REQUIRE(rep != nullptr);
+  // A point on the plane off its centre (the centre holds the normal's handles), on screen.
+  double origin[3];
+  rep->GetOrigin(origin);
+  vtkRenderer* renderer = window.view()->scene().renderer(Side::Left);
+  const double onPlane[4] = {origin[0] - 6.0, origin[1] + 8.0, origin[2] + 6.0, 1.0};
+  renderer->SetWorldPoint(onPlane);
+  renderer->WorldToDisplay();
+  double display[3];
+  renderer->GetDisplayPoint(display);
+  const double dpr = viewport->devicePixelRatioF();
+  const QPoint press(static_cast<int>(display[0] / dpr), static_cast<int>(viewport->height() - display[1] / dpr));
+  const QPoint to = press + QPoint(40, 0);
+  QTest::mousePress(viewport, Qt::LeftButton, {}, press);
+  INFO("interaction state after the press: " << rep->GetInteractionState());
+  QTest::mouseMove(viewport, press + QPoint(20, 0));
+  QTest::mouseMove(viewport, to);
+  QTest::mouseRelease(viewport, Qt::LeftButton, {}, to);
+  CHECK(doc->session().plane.offset != 0.0);
+  CHECK(window.undoStack()->count() == 1);
 }

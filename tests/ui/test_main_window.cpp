@@ -29,12 +29,8 @@ TEST_CASE("the main window loads, renders both sides and keeps state on a bad fi
   options.leftMapper = "gpu";
   options.rightMapper = "fixedpoint";
   MainWindow window(options);
-  window.resize(900, 600);
-  window.show();
+  REQUIRE(showAndLoad(window, {900, 600}, "generated:sphere:48"));
   QSignalSpy loaded(&window, &MainWindow::loadFinished);
-  window.openSource("generated:sphere:48");
-  REQUIRE(waitFor(loaded, 30000));
-  REQUIRE(loaded.takeFirst().at(0).toBool());
   REQUIRE(window.document()->hasVolume());
   CHECK(window.document()->volume().info.dims[0] == 48);
 

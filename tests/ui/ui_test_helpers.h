@@ -1,6 +1,7 @@
 #pragma once
 // Shared set-up of the UI smoke tests: one QApplication in test mode (the user's settings stay
 // out of it), waiting on signals, and image measures.
+#include "MainWindow.h"
 #include "VtkViewport.h"
 
 #include <QApplication>
@@ -29,6 +30,28 @@ inline QApplication& app() {
 }
 
 inline bool waitFor(QSignalSpy& spy, int ms) { return spy.count() > 0 || spy.wait(ms); }
+
+// VoxLab's CPU ray caster on both sides in composite: identical settings give identical pixels.
+inline WindowOptions cpuWindowOptions() {
+  WindowOptions o;
+  o.leftMapper = o.rightMapper = "voxlab";
+  o.leftMode = o.rightMode = "composite";
+  return o;
+}
+
+// Shows the window at `size` and loads `source` (empty: the default volume); true once loaded.
+inline bool showAndLoad(MainWindow& window, QSize size, const QString& source) {
+  window.resize(size);
+  window.show();
+  QSignalSpy loaded(&window, &MainWindow::loadFinished);
+  if (source.isEmpty()) {
+    window.openDefault();
+  } else {
+    window.openSource(source);
+  }
+  constexpr int kLoadTimeoutMs = 120000;
+  return waitFor(loaded, kLoadTimeoutMs) && loaded.takeFirst().at(0).toBool();
+}
 
 inline double stddevOfLuma(const QImage& img) {
   double sum = 0, sum2 = 0;
