@@ -173,7 +173,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   OffscreenRequest req;
   req.leftMapper.clear();
   LoadOptions options;
-  bool printPlan = false, rightModeGiven = false;
+  bool printPlan = false, rightModeGiven = false, leftModeGiven = false, stepGiven = false, interactiveGiven = false;
   int shadeOverride = -1; // -1: as the preset says
   std::vector<double> cutPlane;
   Technique& left = req.technique[0];
@@ -204,16 +204,17 @@ int runRenderCommand(const std::vector<std::string>& args) {
     } else if (f == "--frames" && a.number(f, n)) req.timedFrames = static_cast<int>(n);
     else if (f == "--series" && a.number(f, n)) options.dicomSeries = static_cast<int>(n);
     else if (f == "--no-labels") req.labels = false;
-    else if (f == "--mode") mode(f, left.mode);
+    else if (f == "--mode") { mode(f, left.mode); leftModeGiven = true; }
     else if (f == "--right-mode") { mode(f, right.mode); rightModeGiven = true; }
     else if (f == "--back-mode") mode(f, left.backMode);
     else if (f == "--iso" && a.number(f, n)) left.front.isoValue = left.back.isoValue = static_cast<float>(n);
     else if (f == "--step" && a.number(f, n)) {
       if (n <= 0) return fail("--step must be positive");
       left.sampleDistance = n;
+      stepGiven = true;
     } else if (f == "--shade") shadeOverride = 1;
     else if (f == "--no-shade") shadeOverride = 0;
-    else if (f == "--no-interactive") left.interactiveAdjust = false;
+    else if (f == "--no-interactive") { left.interactiveAdjust = false; interactiveGiven = true; }
     else if (f == "--print-plan") printPlan = true;
     else if (f == "--interpolation" && (v = a.value(f))) {
       if (*v != "nearest" && *v != "linear") return fail("--interpolation must be nearest or linear");
@@ -231,8 +232,9 @@ int runRenderCommand(const std::vector<std::string>& args) {
   for (const std::string& m : {req.leftMapper, req.rightMapper}) {
     if (!m.empty() && !findMapper(m)) return fail("unknown mapper '" + m + "' (one of " + mapperIdList() + ")");
   }
-  if (!preset.empty() && !findPreset(preset)) {
-    return fail("unknown preset '" + preset + "' (one of " + presetIdList() + ")");
+  std::optional<TransferPreset> chosen;
+  if (!preset.empty() && !(chosen = lookupPreset(preset))) {
+    return fail("unknown preset '" + preset + "' (one of " + presetIdList() + " or a user preset)");
   }
   if (input.empty()) {
     std::string why;
@@ -246,8 +248,17 @@ int runRenderCommand(const std::vector<std::string>& args) {
   if (!loaded.ok) return fail(loaded.error);
   const double loadMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
   const LoadedVolume& vol = loaded.volume;
-  const TransferPreset& tf = preset.empty() ? defaultPresetFor(vol.info.modality, vol.info.range[0])
-                                            : *findPreset(preset);
+  const TransferPreset& tf = chosen ? *chosen : defaultPresetFor(vol.info.modality, vol.info.range[0]);
+  // A named preset's technique applies where the command line does not say otherwise.
+  if (chosen && chosen->mode && !leftModeGiven) left.mode = *chosen->mode;
+  if (chosen && chosen->mode && !rightModeGiven) {
+    right.mode = *chosen->mode;
+    rightModeGiven = true;
+  }
+  if (chosen && chosen->stepVoxels > 0 && !stepGiven) {
+    left.sampleDistance = chosen->stepVoxels * std::min({std::fabs(vol.info.spacing[0]), std::fabs(vol.info.spacing[1]), std::fabs(vol.info.spacing[2])});
+  }
+  if (chosen && chosen->interactive && !interactiveGiven) left.interactiveAdjust = *chosen->interactive;
   vtkNew<vtkVolumeProperty> property;
   applyPreset(tf, vol.info.range[0], vol.info.range[1], property);
   if (shadeOverride >= 0) property->SetShade(shadeOverride);

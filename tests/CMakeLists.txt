@@ -64,3 +64,8 @@ set_tests_properties(cli.render.bad_mapper PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.render.session_broken
   COMMAND voxlab render --session ${PROJECT_SOURCE_DIR}/README.md --out ${CMAKE_CURRENT_BINARY_DIR}/output/never.png)
 set_tests_properties(cli.render.session_broken PROPERTIES WILL_FAIL TRUE)
+# A preset that carries a technique (CT MIP) renders in its mode unless --mode says otherwise.
+add_test(NAME cli.render.preset_technique
+  COMMAND voxlab render --input generated:sphere:24 --mapper voxlab --preset ct-mip --size 64x64 --frames 0
+          --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_ct_mip.png)
+set_tests_properties(cli.render.preset_technique PROPERTIES PASS_REGULAR_EXPRESSION "mapper voxlab \\(mip\\)" LABELS gl)

@@ -8,6 +8,7 @@
 #include "InfoDock.h"
 #include "LevoyDock.h"
 #include "RenderSettingsDock.h"
+#include "SessionEdit.h"
 #include "SampleVolumes.h"
 #include "TransferFunctionDock.h"
 #include "TransferPreset.h"
@@ -120,8 +121,25 @@ void MainWindow::buildMenus() {
     a->setCheckable(true);
     a->setShortcut(QKeySequence(QString("Alt+%1").arg(n++)));
     presetGroup_->addAction(a);
-    connect(a, &QAction::triggered, this, [this, id = p.id] { document_->applyPreset(id); });
+    connect(a, &QAction::triggered, this, [this, id = p.id] { applyPresetWithUndo(undo_, document_, id); });
   }
+  // User presets (saved from the transfer-function dock) after the built-ins, read anew each time.
+  connect(presetMenu_, &QMenu::aboutToShow, this, [this] {
+    for (QAction* a : presetMenu_->actions()) {
+      if (a->property("userPreset").toBool()) delete a;
+    }
+    const std::vector<TransferPreset> user = userPresets();
+    if (!user.empty()) presetMenu_->addSeparator()->setProperty("userPreset", true);
+    for (const auto& p : user) {
+      QAction* a = presetMenu_->addAction(QString::fromStdString(p.name));
+      a->setProperty("userPreset", true);
+      a->setData(QString::fromStdString(p.id));
+      a->setCheckable(true);
+      a->setChecked(p.id == document_->presetId());
+      presetGroup_->addAction(a);
+      connect(a, &QAction::triggered, this, [this, id = p.id] { applyPresetWithUndo(undo_, document_, id); });
+    }
+  });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Keyboard and Mouse"), QKeySequence::HelpContents, this, &MainWindow::showShortcuts);

@@ -2,6 +2,7 @@
 
 #include "Document.h"
 
+#include <QCoreApplication>
 #include <QUndoStack>
 
 namespace voxlab {
@@ -49,6 +50,14 @@ void pushSessionEdit(QUndoStack* stack, Document* document, SessionPart part, co
   Session after = before;
   change(after);
   stack->push(new SessionEdit(document, part, before, after, text, mergeKey)); // push runs redo()
+}
+
+bool applyPresetWithUndo(QUndoStack* stack, Document* document, const std::string& presetId) {
+  const Session before = document->session();
+  if (!document->applyPreset(presetId)) return false;
+  stack->push(new SessionEdit(document, SessionPart::Whole, before, document->session(),
+                              QCoreApplication::translate("voxlab", "Apply preset"), -1));
+  return true;
 }
 
 int nextMergeKey() {

@@ -39,6 +39,9 @@ private:
 void pushSessionEdit(QUndoStack* stack, Document* document, SessionPart part, const QString& text,
                      const std::function<void(Session&)>& change, int mergeKey = -1);
 
+// Applies a built-in or user preset as one undo step; false for an unknown id.
+bool applyPresetWithUndo(QUndoStack* stack, Document* document, const std::string& presetId);
+
 // A fresh key for the next drag.
 int nextMergeKey();
 

@@ -109,12 +109,7 @@ TransferFunctionDock::TransferFunctionDock(Document* document, QUndoStack* undo,
   connect(opacity_, &QDoubleSpinBox::valueChanged, this, &TransferFunctionDock::numbersEdited);
   connect(color_, &QPushButton::clicked, this, &TransferFunctionDock::pickColor);
   connect(apply, &QPushButton::clicked, this, [this] {
-    const std::string id = presets_->currentData().toString().toStdString();
-    const Session before = document_->session();
-    if (document_->applyPreset(id)) {
-      const Session after = document_->session();
-      undo_->push(new SessionEdit(document_, SessionPart::Whole, before, after, tr("Apply preset"), -1));
-    }
+    applyPresetWithUndo(undo_, document_, presets_->currentData().toString().toStdString());
   });
   connect(save, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save Transfer Function"), "transfer.json",

@@ -103,6 +103,9 @@ int runViewer(int argc, char** argv, const std::vector<std::string>& args) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  // Before any command: user presets live under these names (QStandardPaths::AppDataLocation).
+  QCoreApplication::setOrganizationName("VoxLab");
+  QCoreApplication::setApplicationName("VoxLab");
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
     std::cout << voxlab::usageText();
     return 0;

@@ -2,6 +2,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QStandardPaths>
+
 #include <vtkColorTransferFunction.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
@@ -102,4 +107,35 @@ TEST_CASE("presets carry the technique and round-trip through JSON", "[app][pres
   CHECK_FALSE(parsePreset(R"({"id": "a", "name": "A", "color": [[0, 0, 0, 0]], "opacity": [[0, 0]],
                               "technique": {"mode": "raytrace"}})", p, error));
   CHECK_THAT(error.toStdString(), Contains("technique.mode"));
+}
+
+TEST_CASE("user presets are saved beside the built-ins and found by id", "[app][presets]") {
+  QStandardPaths::setTestModeEnabled(true); // ~/.qttest, never the user's own folder
+  QCoreApplication::setOrganizationName("VoxLabTests");
+  QCoreApplication::setApplicationName("voxlab_app_tests");
+  QDir(userPresetDir()).removeRecursively();
+  TransferPreset p = *findPreset("grey-ramp");
+  p.id = "my-bone";
+  p.name = "My bone";
+  p.mode = core::RenderMode::Isosurface;
+  p.stepVoxels = 0.25;
+  QString error;
+  REQUIRE(saveUserPreset(p, error));
+  CHECK(QFile::exists(userPresetDir() + "/my-bone.json"));
+  const std::optional<TransferPreset> back = lookupPreset("my-bone");
+  REQUIRE(back.has_value());
+  CHECK(back->name == "My bone");
+  CHECK(back->mode == core::RenderMode::Isosurface);
+  CHECK(back->stepVoxels == 0.25);
+  REQUIRE(userPresets().size() == 1);
+  CHECK(lookupPreset("ct-bone").has_value()); // built-ins first
+  CHECK_FALSE(lookupPreset("nobody").has_value());
+
+  p.id = "ct-bone";
+  CHECK_FALSE(saveUserPreset(p, error));
+  CHECK_THAT(error.toStdString(), Contains("built-in"));
+  p.id = "../escape";
+  CHECK_FALSE(saveUserPreset(p, error));
+  CHECK_THAT(error.toStdString(), Contains("letters, digits"));
+  QDir(userPresetDir()).removeRecursively();
 }

@@ -125,6 +125,12 @@ TEST_CASE("a saved session renders headless to the image of the same settings", 
   INFO("PSNR " << d.psnr << " dB");
   CHECK(d.psnr > kSamePsnr);
 
+  // One worker thread (vtkSMPTools::LocalScope) renders the very same image.
+  for (SideSettings& side : s.sides) side.threads = 1;
+  const OffscreenResult oneThread = renderSession(s, vol, kWidth, kHeight);
+  REQUIRE(oneThread.ok);
+  CHECK(compare(direct.image, oneThread.image).psnr > kSamePsnr);
+
   // And the session is not trivially equal to any image: dropping the plane changes it.
   s.plane.enabled = false;
   const OffscreenResult uncut = renderSession(s, vol, kWidth, kHeight);

@@ -13,6 +13,7 @@
 #include "TransferFunctionDock.h"
 #include "TransferFunctionEditor.h"
 #include "VtkViewport.h"
+#include "vtk/RayCastMapper.h"
 #include "ui_test_helpers.h"
 
 #include <catch2/catch.hpp>
@@ -83,6 +84,20 @@ TEST_CASE("each dock edits the rendered image, undo and redo and sessions reprod
   REQUIRE(editor->isVisible());
   const TransferFunction original = doc->session().tf(TransferChoice::Front);
   const double lo = original.lo(), hi = original.hi();
+  // While the point is held the view renders at interactive quality, at full quality after.
+  auto* leftMapper = RayCastMapper::SafeDownCast(window.view()->scene().mapper(Side::Left));
+  REQUIRE(leftMapper != nullptr);
+  const QPointF from = editor->opacityPointPos(lo + 0.55 * (hi - lo), 0.95);
+  QTest::mousePress(editor, Qt::LeftButton, {}, from.toPoint());
+  QTest::mouseMove(editor, (from + QPointF(5, 0)).toPoint());
+  shot();
+  CHECK(leftMapper->GetLastFrameInteractive());
+  QTest::mouseRelease(editor, Qt::LeftButton, {}, (from + QPointF(5, 0)).toPoint());
+  shot();
+  CHECK_FALSE(leftMapper->GetLastFrameInteractive());
+  child<QAction>(window, "actionUndo")->trigger();
+  REQUIRE(doc->session().tf(TransferChoice::Front) == original);
+  undo->clear();
   drag(editor, editor->opacityPointPos(lo + 0.55 * (hi - lo), 0.95), editor->opacityPointPos(lo + 0.6 * (hi - lo), 0.95));
   const TransferFunction& edited = doc->session().tf(TransferChoice::Front);
   REQUIRE(edited.opacity().size() == original.opacity().size() + 1);
