@@ -3,6 +3,8 @@ add_subdirectory(io)
 # The document, loading, presets, offscreen rendering and the headless command line. Uses Qt
 # Core (signals, JSON, resources, a worker thread) but no widgets.
 add_library(voxlab_app STATIC
+  AccuracyPlot.cpp
+  AccuracyStudy.cpp
   AsyncLoader.cpp
   Cli.cpp
   DicomSeries.cpp
@@ -23,5 +25,5 @@ set_target_properties(voxlab_app PROPERTIES AUTORCC ON POSITION_INDEPENDENT_CODE
 target_include_directories(voxlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voxlab_app
   PUBLIC voxlab_io voxlab_vtk voxlab_core Qt6::Core Qt6::Concurrent VTK::DICOM
-  PRIVATE voxlab_warnings)
+  PRIVATE Qt6::Gui voxlab_warnings)
 vtk_module_autoinit(TARGETS voxlab_app MODULES ${VTK_LIBRARIES})

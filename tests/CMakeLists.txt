@@ -32,7 +32,7 @@ voxlab_test(voxlab_io_tests
   LIBS voxlab_io VTK::IOImage ZLIB::ZLIB LABELS io)
 voxlab_test(voxlab_app_tests
   SOURCES app/test_loader.cpp app/test_presets.cpp app/test_transfer_function.cpp app/test_session.cpp
-          app/test_gradient_histogram.cpp
+          app/test_gradient_histogram.cpp app/test_document.cpp app/test_accuracy_study.cpp
   LIBS voxlab_app LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
@@ -58,6 +58,13 @@ add_test(NAME cli.viewer.no_display
   COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY $<TARGET_FILE:voxlab> generated:sphere:32)
 set_tests_properties(cli.viewer.no_display PROPERTIES
   PASS_REGULAR_EXPRESSION "screenshot saved: voxlab-screenshot.png" TIMEOUT 120 LABELS gl)
+# The accuracy study end to end on a tiny scene: tables, plots, a front.
+add_test(NAME cli.bench.accuracy
+  COMMAND voxlab bench accuracy --quick --size 48x48 --frames 1 --modes composite
+          --input generated:marschner-lobb:24 --out ${CMAKE_CURRENT_BINARY_DIR}/output/accuracy)
+set_tests_properties(cli.bench.accuracy PROPERTIES
+  PASS_REGULAR_EXPRESSION "Pareto front, Marschner-Lobb 24\\^3, composite.*wrote .*accuracy.csv, accuracy.json and 1 plots"
+  TIMEOUT 300 LABELS gl)
 add_test(NAME cli.render.bad_mapper COMMAND voxlab render --input generated:ramp:8 --mapper nope --out x.png)
 set_tests_properties(cli.render.bad_mapper PROPERTIES WILL_FAIL TRUE)
 # A broken session file: a clear error and a failing exit code, never a crash.

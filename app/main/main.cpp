@@ -1,9 +1,11 @@
 // voxlab: the viewer, and the headless `info` and `render` commands.
+#include "AccuracyStudy.h"
 #include "Cli.h"
 #include "MainWindow.h"
 #include "VtkViewport.h"
 
 #include <QApplication>
+#include <QGuiApplication>
 #include <QSurfaceFormat>
 
 #include <cstdlib>
@@ -116,6 +118,18 @@ int main(int argc, char** argv) {
   }
   if (!args.empty() && args[0] == "info") {
     return voxlab::runInfoCommand({args.begin() + 1, args.end()});
+  }
+  if (args.size() >= 2 && args[0] == "bench" && args[1] == "accuracy") {
+    if (!haveDisplay()) {
+      reexecUnderXvfb(argc, argv);
+    }
+    qputenv("QT_QPA_PLATFORM", "offscreen"); // the plots are drawn with QPainter, no window
+    QGuiApplication app(argc, argv);
+    return voxlab::runAccuracyBench({args.begin() + 2, args.end()});
+  }
+  if (!args.empty() && args[0] == "bench") {
+    std::cerr << "voxlab bench: the benchmark is 'accuracy'\n" << voxlab::accuracyUsage();
+    return 2;
   }
   if (!args.empty() && args[0] == "render") {
     if (!haveDisplay()) {

@@ -48,8 +48,8 @@ core::TransferTable tableFrom(vtkVolumeProperty* p, double lo, double hi) {
   return core::TransferTable(lo, hi, std::move(e));
 }
 
-// Where the opacity function first reaches half its peak over the range: a sensible default
-// iso value (bone on the CT presets, mid-range on the grey ramp).
+} // namespace
+
 float autoIsoValue(vtkVolumeProperty* p, double lo, double hi) {
   std::vector<float> alpha(kTableSize);
   p->GetScalarOpacity(0)->GetTable(lo, hi, kTableSize, alpha.data());
@@ -61,6 +61,8 @@ float autoIsoValue(vtkVolumeProperty* p, double lo, double hi) {
   }
   return static_cast<float>(0.5 * (lo + hi));
 }
+
+namespace {
 
 Rgb colorAt(vtkVolumeProperty* p, double value) {
   double rgb[3];

@@ -20,6 +20,11 @@ class RayCaster;
 struct FrameGeometry;
 }
 
+// Where the opacity function first reaches half its peak over [lo, hi]: the iso value our
+// mapper uses when none is set (bone on the CT presets, mid-range on the grey ramp). Public so
+// comparisons can give VTK's isosurface the same value.
+float autoIsoValue(vtkVolumeProperty* p, double lo, double hi);
+
 class RayCastMapper : public vtkVolumeMapper {
 public:
   static RayCastMapper* New();

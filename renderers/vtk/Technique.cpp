@@ -19,6 +19,16 @@ bool applyTechnique(vtkVolumeMapper* mapper, const Technique& t) {
   case core::RenderMode::Mip: mapper->SetBlendModeToMaximumIntensity(); break;
   case core::RenderMode::MinIp: mapper->SetBlendModeToMinimumIntensity(); break;
   case core::RenderMode::Composite: mapper->SetBlendModeToComposite(); break;
+  case core::RenderMode::Isosurface:
+    // Only the GPU mapper has an isosurface blend; it reads the value from the property's
+    // iso-surface values, which the caller sets.
+    if (vtkGPUVolumeRayCastMapper::SafeDownCast(mapper)) {
+      mapper->SetBlendModeToIsoSurface();
+    } else {
+      mapper->SetBlendModeToComposite();
+      equivalent = false;
+    }
+    break;
   default: mapper->SetBlendModeToComposite(); equivalent = false; break;
   }
   if (t.sampleDistance > 0) {

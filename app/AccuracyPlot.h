@@ -1,0 +1,15 @@
+#pragma once
+// Error against time as a PNG: one point per configuration (colour by mapper), frame time on a
+// log axis, mean dE76 against the reference upwards, the Pareto front joined and labelled.
+// Draws with QPainter on a QImage, so a QGuiApplication must exist (offscreen platform is fine).
+#include <string>
+#include <vector>
+
+#include "AccuracyStudy.h"
+
+namespace voxlab {
+
+bool writeAccuracyPlot(const std::vector<AccuracyPoint>& points, const std::string& title,
+                       const std::string& path, std::string& error);
+
+} // namespace voxlab
