@@ -17,6 +17,7 @@ struct RayCaster::Bound {
   virtual void buildBricked() = 0; // the bricked copy trilinear sampling reads
   virtual const void* sampler(Interpolation i) const = 0;
   virtual SegmentFn segment(RenderMode mode, Interpolation i, bool shade) const = 0;
+  virtual float valueAt(Interpolation i, Vec3 p) const = 0; // for the probe only
   virtual bool reference(const RenderParams& p, const FrameGeometry& g, float levoyMax, int x0, int y0, int x1,
                          int y1, const ReferenceOptions& o, std::uint8_t* image, int stride) const = 0;
   int dims[3] = {0, 0, 0};
@@ -49,6 +50,14 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
   void buildBricked() override {
     if (bricked.empty()) bricked.build(view);
     linear.b = &bricked;
+  }
+  float valueAt(Interpolation i, Vec3 p) const override {
+    switch (i) {
+    case Interpolation::Nearest: return nearest(p.x, p.y, p.z);
+    case Interpolation::CubicBSpline: return bspline(p.x, p.y, p.z);
+    case Interpolation::CatmullRom: return catmullRom(p.x, p.y, p.z);
+    default: return TrilinearSampler<T>(view)(p.x, p.y, p.z);
+    }
   }
   bool reference(const RenderParams& p, const FrameGeometry& g, float levoyMax, int x0, int y0, int x1, int y1,
                  const ReferenceOptions& o, std::uint8_t* image, int stride) const override {
@@ -271,6 +280,30 @@ Rgba RayCaster::castRay(const Ray& ray) const {
     run(sideAt(ray.tFar), tPlane, ray.tFar);
   }
   return {acc.r, acc.g, acc.b, acc.a};
+}
+
+std::vector<RayCaster::ProbeSample> RayCaster::probe(const Ray& ray, std::size_t maxSamples) const {
+  std::vector<ProbeSample> out;
+  if (!bound_ || !ray.hit()) return out;
+  const Vec3 n = params_.plane.normal;
+  const double nl = length(n);
+  const Vec3 un = nl > 0 ? n * (1.0 / nl) : Vec3{0, 0, 1};
+  Accum acc;
+  for (double t = ray.tNear + 0.5 * frame_.step; t <= ray.tFar && out.size() < maxSamples; t += frame_.step) {
+    const bool front = !plan_.cutPlane || dot(ray.worldOrigin + ray.worldDirection * t - params_.plane.point, un) >= 0.0;
+    const SideContext& side = front ? front_ : back_;
+    ProbeSample s;
+    s.t = t;
+    s.value = bound_->valueAt(params_.interpolation, ray.at(t));
+    if (!std::isnan(s.value)) {
+      const Rgba& e = side.stepTable.lookup(s.value);
+      s.opacity = e.a;
+      acc.under(e.r * e.a, e.g * e.a, e.b * e.a, e.a);
+    }
+    s.r = acc.r, s.g = acc.g, s.b = acc.b, s.a = acc.a;
+    out.push_back(s);
+  }
+  return out;
 }
 
 bool RayCaster::renderReferenceTile(const ReferenceOptions& options, int x0, int y0, int x1, int y1,

@@ -5,6 +5,7 @@
 // is computed independently, so the image does not depend on the tiling or thread count.
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "core/CubicSampler.h"
 #include "core/Integrators.h"
@@ -31,6 +32,7 @@ public:
 
   void prepare(const RenderParams& params, const FrameGeometry& geometry);
   const RenderPlan& plan() const { return plan_; }
+  const FrameGeometry& geometry() const { return geometry_; }
 
   // Pixels [x0, x1) x [y0, y1) relative to the geometry's origin, written as premultiplied
   // RGBA8 at image[(y * stride + x) * 4].
@@ -51,6 +53,18 @@ public:
 
   // One ray, for tests and the ray probe: premultiplied RGBA in [0, 1].
   Rgba castRay(const Ray& ray) const;
+
+  // The ray probe: the samples a ray takes at the frame's step (t in world units from the
+  // near plane), each with its value, its opacity for one step from the side's transfer
+  // function, and the colour and opacity accumulated front to back so far (1D transfer
+  // function, unshaded, no early termination). Slow (a virtual call per sample); for one
+  // ray at a time.
+  struct ProbeSample {
+    double t = 0;
+    float value = 0, opacity = 0;
+    float r = 0, g = 0, b = 0, a = 0; // accumulated, premultiplied
+  };
+  std::vector<ProbeSample> probe(const Ray& ray, std::size_t maxSamples = 100000) const;
   Ray pixel(int px, int py) const;
 
   // How often the gradient volume was built: lets tests check the cache.

@@ -267,6 +267,10 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   const int iw = x1 - x0, ih = y1 - y0;
 
   this->ReadLights(ren);
+  this->LastRendererOrigin[0] = ren->GetOrigin()[0];
+  this->LastRendererOrigin[1] = ren->GetOrigin()[1];
+  this->LastFactor = factor;
+  this->HaveFrame = true;
   this->Caster->prepare(this->BuildParams(vol, interactive), g);
   this->ComputeDepthLimits(ren, g, x0, y0, iw, ih, factor);
   this->PlanDescription = this->Caster->plan().describe();
@@ -302,6 +306,15 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   this->LastInteractive = interactive;
   this->LastRenderMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
   this->TimeToDraw = this->LastRenderMs / 1000.0;
+}
+
+std::vector<core::RayCaster::ProbeSample> RayCastMapper::ProbeDisplayPixel(int x, int y) const {
+  if (!this->HaveFrame || !this->Caster || !this->Caster->hasVolume()) return {};
+  const int f = std::max(1, this->LastFactor);
+  // Display pixel -> rendered image pixel (coarsened, relative to the cast rectangle).
+  const core::Ray ray = this->Caster->pixel((x - this->LastRendererOrigin[0]) / f - this->Caster->geometry().originX,
+                                            (y - this->LastRendererOrigin[1]) / f - this->Caster->geometry().originY);
+  return this->Caster->probe(ray);
 }
 
 void RayCastMapper::ReadLights(vtkRenderer* ren) {

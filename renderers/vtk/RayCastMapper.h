@@ -10,15 +10,12 @@
 
 #include <vtkVolumeMapper.h>
 
+#include "core/RayCaster.h"
 #include "vtk/Technique.h"
 
 class vtkRayCastImageDisplayHelper;
 
 namespace voxlab {
-namespace core {
-class RayCaster;
-struct FrameGeometry;
-}
 
 // Where the opacity function first reaches half its peak over [lo, hi]: the iso value our
 // mapper uses when none is set (bone on the CT presets, mid-range on the grey ramp). Public so
@@ -41,6 +38,10 @@ public:
   std::string GetPlanDescription() const { return PlanDescription; }
   double GetLastRenderMs() const { return LastRenderMs; }
   bool GetLastFrameInteractive() const { return LastInteractive; }
+  // The ray probe for display pixel (x, y) of the last frame's renderer (VTK's convention:
+  // origin bottom-left of the window): see core::RayCaster::probe. Empty before a frame, or
+  // off the volume.
+  std::vector<core::RayCaster::ProbeSample> ProbeDisplayPixel(int x, int y) const;
   // False when the last reference render (Technique::reference) was cancelled.
   bool GetLastReferenceComplete() const { return LastReferenceComplete; }
 
@@ -63,6 +64,9 @@ private:
   Technique TechniqueSettings;
   double LightScale[3] = {1, 1, 1}; // ambient, diffuse, specular multipliers of the light
   bool LastReferenceComplete = true;
+  int LastRendererOrigin[2] = {0, 0};
+  int LastFactor = 1;
+  bool HaveFrame = false;
   std::unique_ptr<core::RayCaster> Caster;
   vtkRayCastImageDisplayHelper* Display = nullptr;
   std::vector<unsigned char> Image;

@@ -257,3 +257,25 @@ TEST_CASE("anyOpacity answers maxOpacity > 0 for every value range", "[core][tra
     }
   }
 }
+
+TEST_CASE("the ray probe lists the samples with their opacity and the running accumulation", "[core][probe]") {
+  // A constant medium of 0.1 opacity per unit over 16 units at step 0.5: 32 samples, each with
+  // the step opacity 1 - 0.9^0.5, accumulated alpha rising to Beer-Lambert (1e-5).
+  const Grid<float> flat = makeGrid<float>(8, 8, 17, [](int, int, int) { return 0.5f; });
+  RayCaster rc;
+  bind(rc, flat);
+  rc.prepare(compositeParams(constantTable({1, 0.5f, 0.25f, 0.1f}), 0.5), FrameGeometry{});
+  const Ray r = makeRay({3.5, 3.5, 30}, {0, 0, -1}, flat.dims);
+  const auto samples = rc.probe(r);
+  REQUIRE(samples.size() == 32);
+  float previous = 0.0f;
+  for (const auto& s : samples) {
+    CHECK(s.value == 0.5f);
+    CHECK_THAT(s.opacity, WithinAbs(1.0 - std::sqrt(0.9), 1e-6));
+    CHECK(s.a >= previous);
+    CHECK_THAT(s.g, WithinAbs(0.5 * s.a, 1e-6)); // colour premultiplied by what was accumulated
+    previous = s.a;
+  }
+  CHECK_THAT(samples.back().a, WithinAbs(beerLambert(0.1, 16.0), 1e-5));
+  CHECK(rc.probe(makeRay({30, 30, 30}, {0, 0, -1}, flat.dims)).empty()); // a miss
+}
