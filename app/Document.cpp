@@ -59,6 +59,10 @@ void Document::setVolume(LoadedVolume volume, const std::string& presetId) {
   session_.source = volume_.source;
   session_.modality = volume_.info.modality;
   session_.plane.offset = 0.0;
+  for (SideSettings& side : session_.sides) { // iso values and triangles were the old data's values
+    side.front = SideLook{};
+    side.back = SideLook{};
+  }
   rebuild();
   emit volumeChanged();
   emit propertyChanged();
