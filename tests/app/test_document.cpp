@@ -37,7 +37,7 @@ TEST_CASE("a new volume keeps the sides' choices but not the old data's values",
   CHECK(doc.session().source == "generated:ramp:16");
 }
 
-TEST_CASE("presets set the technique; an unknown one changes nothing", "[app][document]") {
+TEST_CASE("presets set the technique and an unknown one changes nothing", "[app][document]") {
   Document doc;
   LoadResult loaded = loadVolume("generated:sphere:16");
   REQUIRE(loaded.ok);
