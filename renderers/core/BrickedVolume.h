@@ -145,6 +145,72 @@ template <typename T> struct BrickedSampler {
       return c0 + fz * (c1 - c0);
     }
 #endif
+    return valueScalar(p, fx, fy, fz);
+  }
+
+#if defined(__SSE2__)
+  // Four cells at once for the projections, lanes in structure-of-arrays form: Cells4 holds
+  // what locate gives per lane, and locate4 / value4 give lane by lane the same bits as
+  // locate(float, float, float) / value (the same operations in the same order).
+  struct Cells4 {
+    alignas(16) std::int32_t i[4], j[4], k[4];
+    __m128 fx, fy, fz;
+  };
+  [[gnu::always_inline]] inline void locate4(__m128 x, __m128 y, __m128 z, Cells4& c) const {
+    const float* hi = b->hi4();
+    const std::int32_t* last = b->lastCell4();
+    auto axis = [](__m128 p, float h, std::int32_t l, std::int32_t* out, __m128& f) __attribute__((always_inline)) {
+      p = _mm_min_ps(_mm_max_ps(p, _mm_setzero_ps()), _mm_set1_ps(h));
+      __m128i i = _mm_cvttps_epi32(p);
+      const __m128i lv = _mm_set1_epi32(l);
+      const __m128i over = _mm_cmpgt_epi32(i, lv);
+      i = _mm_or_si128(_mm_and_si128(over, lv), _mm_andnot_si128(over, i));
+      _mm_store_si128(reinterpret_cast<__m128i*>(out), i);
+      f = _mm_sub_ps(p, _mm_cvtepi32_ps(i));
+    };
+    axis(x, hi[0], last[0], c.i, c.fx);
+    axis(y, hi[1], last[1], c.j, c.fy);
+    axis(z, hi[2], last[2], c.k, c.fz);
+  }
+  // 16-bit data only (the x-pairs of corners as 32-bit loads, as in value).
+  [[gnu::always_inline]] inline __m128 value4(const Cells4& c) const {
+    static_assert(sizeof(T) == 2, "value4 is for 16-bit data");
+    constexpr int dy = BrickedVolume<T>::kEdge, dz = dy * dy;
+    auto pair = [](const T* q) __attribute__((always_inline)) {
+      std::int32_t v;
+      std::memcpy(&v, q, sizeof v);
+      return v;
+    };
+    const T* p0 = b->cell(c.i[0], c.j[0], c.k[0]);
+    const T* p1 = b->cell(c.i[1], c.j[1], c.k[1]);
+    const T* p2 = b->cell(c.i[2], c.j[2], c.k[2]);
+    const T* p3 = b->cell(c.i[3], c.j[3], c.k[3]);
+    auto corner = [&](int off) __attribute__((always_inline)) { // lanes: the four cells
+      return _mm_set_epi32(pair(p3 + off), pair(p2 + off), pair(p1 + off), pair(p0 + off));
+    };
+    auto xlerp = [&](__m128i w) __attribute__((always_inline)) {
+      __m128i lo, hi;
+      if constexpr (std::is_signed_v<T>) {
+        lo = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
+        hi = _mm_srai_epi32(w, 16);
+      } else {
+        lo = _mm_and_si128(w, _mm_set1_epi32(0xFFFF));
+        hi = _mm_srli_epi32(w, 16);
+      }
+      const __m128 a = _mm_cvtepi32_ps(lo), d = _mm_sub_ps(_mm_cvtepi32_ps(hi), a);
+      return _mm_add_ps(a, _mm_mul_ps(c.fx, d));
+    };
+    const __m128 x00 = xlerp(corner(0)), x10 = xlerp(corner(dy));
+    const __m128 x01 = xlerp(corner(dz)), x11 = xlerp(corner(dz + dy));
+    const __m128 c0 = _mm_add_ps(x00, _mm_mul_ps(c.fy, _mm_sub_ps(x10, x00)));
+    const __m128 c1 = _mm_add_ps(x01, _mm_mul_ps(c.fy, _mm_sub_ps(x11, x01)));
+    return _mm_add_ps(c0, _mm_mul_ps(c.fz, _mm_sub_ps(c1, c0)));
+  }
+#endif
+
+private:
+  [[gnu::always_inline]] static inline float valueScalar(const T* p, float fx, float fy, float fz) {
+    constexpr int dy = BrickedVolume<T>::kEdge, dz = dy * dy;
     const float c000 = static_cast<float>(p[0]), c100 = static_cast<float>(p[1]);
     const float c010 = static_cast<float>(p[dy]), c110 = static_cast<float>(p[dy + 1]);
     const float c001 = static_cast<float>(p[dz]), c101 = static_cast<float>(p[dz + 1]);

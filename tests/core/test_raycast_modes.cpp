@@ -9,6 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <random>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -257,4 +260,59 @@ TEST_CASE("MinIP of a distance field through its centre is the centre value", "[
     rc.prepare(projectionParams(RenderMode::Mip, t, 1.0, skip), FrameGeometry{});
     CHECK(rc.castRay(makeRay({-1, 11, 12}, {1, 0, 0}, g.dims)).r == 9.5f / 16.0f);
   }
+}
+
+TEMPLATE_TEST_CASE("MIP and MinIP of 16-bit data are the same with and without skipping", "[core][mip]",
+                   std::int16_t, std::uint16_t) {
+  // 16-bit bricked data takes a span's samples four at a time (vector locate, block test and
+  // interpolation); without skipping every sample is taken one by one. Both must give the same
+  // extreme, so the same table entry (entries 0.1 apart); and that extreme must be the one of
+  // the samples t0 + k dt and t1 up to the rounding of the positions (one entry).
+  const double off = std::is_signed_v<TestType> ? -1500.0 : 0.0;
+  auto field = [&](double x, double y, double z) {
+    return off + 2000.0 + 900.0 * std::sin(0.37 * x) * std::cos(0.29 * y) + 700.0 * std::sin(0.21 * z + 0.5 * x) +
+           300.0 * std::cos(0.9 * y + 0.4 * z);
+  };
+  const Grid<TestType> g = makeGrid<TestType>(45, 38, 29, field);
+  const TrilinearSampler<TestType> s{g.view()};
+  const TransferTable t = valueTable(off, off + 4000.0, 40001);
+  RayCaster rc;
+  bind(rc, g);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Ray> rays;
+  while (rays.size() < 300) {
+    const Vec3 d{u(rng), u(rng), u(rng)};
+    if (length(d) < 0.1) continue;
+    const Vec3 c{22 + 10 * u(rng), 18.5 + 9 * u(rng), 14 + 7 * u(rng)};
+    const Ray r = makeRay(c - normalized(d) * 100.0, d, g.dims);
+    if (r.hit()) rays.push_back(r);
+  }
+  int compared = 0;
+  for (RenderMode mode : {RenderMode::Mip, RenderMode::MinIp}) {
+    const bool isMax = mode == RenderMode::Mip;
+    for (double step : {1.0, 0.7, 2.3}) {
+      std::vector<Rgba> plain;
+      rc.prepare(projectionParams(mode, t, step, false), FrameGeometry{});
+      for (const Ray& r : rays) plain.push_back(rc.castRay(r));
+      rc.prepare(projectionParams(mode, t, step, true), FrameGeometry{});
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        const Ray& r = rays[i];
+        const Rgba skipped = rc.castRay(r);
+        INFO(modeName(mode) << " step " << step << " ray " << i);
+        REQUIRE(skipped.r == plain[i].r);
+        REQUIRE(skipped.a == plain[i].a);
+        const long long n = static_cast<long long>(std::floor((r.tFar - r.tNear) / step));
+        float best = isMax ? -1e30f : 1e30f;
+        for (long long k = 0; k <= n + 1; ++k) {
+          const Vec3 p = r.at(k <= n ? r.tNear + static_cast<double>(k) * step : r.tFar);
+          const float v = s(p.x, p.y, p.z);
+          best = isMax ? std::max(best, v) : std::min(best, v);
+        }
+        CHECK_THAT(plain[i].r, WithinAbs(t.lookup(best).r, 2.5e-5 + 1e-6));
+        ++compared;
+      }
+    }
+  }
+  CHECK(compared > 1000);
 }
