@@ -401,7 +401,11 @@ int runAccuracyBench(const std::vector<std::string>& args) {
     std::fprintf(stderr, "voxlab bench accuracy: %s\n", error.c_str());
     return 1;
   }
-  // One plot per data set and mode, and the fronts as text.
+  // One plot per data set and mode, the fronts as text, and all of it as Markdown tables.
+  std::ostringstream md;
+  md << "Size " << o.width << "x" << o.height << ", median of " << o.frames
+     << " frames; error against the reference (" << o.refSupersample << "x" << o.refSupersample
+     << " rays per pixel, step " << o.refStepScale << " of a quarter voxel). * = on the Pareto front.\n";
   std::vector<std::pair<std::string, std::string>> groups;
   for (const AccuracyPoint& p : points) {
     if (std::find(groups.begin(), groups.end(), std::make_pair(p.dataset, p.mode)) == groups.end())
@@ -420,8 +424,20 @@ int runAccuracyBench(const std::vector<std::string>& args) {
     std::printf("\nPareto front, %s, %s (ms -> mean dE):\n", dataset.c_str(), mode.c_str());
     for (const AccuracyPoint& p : g)
       if (p.pareto) std::printf("  %8.1f ms  %6.2f  %s\n", p.ms, p.meanDeltaE, p.variant.c_str());
+    md << "\n### " << dataset << ", " << mode << "\n\n| configuration | ms | mean dE76 | PSNR dB | SSIM (Lab) | front |\n"
+       << "|---|---|---|---|---|---|\n";
+    for (const AccuracyPoint& p : g) {
+      char row[256];
+      std::snprintf(row, sizeof row, "| %s | %.1f | %.2f | %.1f | %.4f | %s |\n", p.variant.c_str(), p.ms, p.meanDeltaE,
+                    p.psnr, p.ssim, p.pareto ? "*" : "");
+      md << row;
+    }
   }
-  std::printf("\nwrote %s/accuracy.csv, accuracy.json and %zu plots\n", o.out.c_str(), groups.size());
+  if (!writeFile(out + "/accuracy.md", QByteArray::fromStdString(md.str()), error)) {
+    std::fprintf(stderr, "voxlab bench accuracy: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("\nwrote %s/accuracy.csv, accuracy.json, accuracy.md and %zu plots\n", o.out.c_str(), groups.size());
   return 0;
 }
 

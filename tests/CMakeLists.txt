@@ -63,7 +63,7 @@ add_test(NAME cli.bench.accuracy
   COMMAND voxlab bench accuracy --quick --size 48x48 --frames 1 --modes composite
           --input generated:marschner-lobb:24 --out ${CMAKE_CURRENT_BINARY_DIR}/output/accuracy)
 set_tests_properties(cli.bench.accuracy PROPERTIES
-  PASS_REGULAR_EXPRESSION "Pareto front, Marschner-Lobb 24\\^3, composite.*wrote .*accuracy.csv, accuracy.json and 1 plots"
+  PASS_REGULAR_EXPRESSION "Pareto front, Marschner-Lobb 24\\^3, composite.*wrote .*accuracy.csv, accuracy.json, accuracy.md and 1 plots"
   TIMEOUT 300 LABELS gl)
 add_test(NAME cli.render.bad_mapper COMMAND voxlab render --input generated:ramp:8 --mapper nope --out x.png)
 set_tests_properties(cli.render.bad_mapper PROPERTIES WILL_FAIL TRUE)
