@@ -13,7 +13,9 @@ add_library(voxlab_app STATIC
   OffscreenRender.cpp
   SampleVolumes.cpp
   SceneSetup.cpp
+  RayProbe.cpp
   Session.cpp
+  SideComparison.cpp
   SideSettings.cpp
   TransferFunction.cpp
   TransferPreset.cpp
