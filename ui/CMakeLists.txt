@@ -1,5 +1,8 @@
 # Qt widgets only: the main window, the Qt 6 <-> VTK viewport bridge and the docks.
 add_library(voxlab_ui STATIC
+  ComparisonDock.cpp
+  ComparisonDockControls.cpp
+  ComparisonImageWidget.cpp
   ComparisonView.cpp
   CutPlaneDock.cpp
   CutPlaneWidget.cpp
@@ -11,6 +14,7 @@ add_library(voxlab_ui STATIC
   MainWindowMenus.cpp
   MainWindowScreenshots.cpp
   MainWindowSession.cpp
+  RayProbePanel.cpp
   RenderSettingsDock.cpp
   ScreenshotDialog.cpp
   SessionEdit.cpp

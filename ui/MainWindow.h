@@ -22,6 +22,7 @@ class AsyncLoader;
 class ComparisonView;
 class Document;
 class InfoDock;
+class ComparisonDock;
 class CutPlaneDock;
 class CutPlaneWidget;
 class LevoyDock;
@@ -55,6 +56,7 @@ public:
   CutPlaneDock* planeDock() const { return planeDock_; }
   RenderSettingsDock* settingsDock() const { return settingsDock_; }
   CutPlaneWidget* planeWidget() const { return planeWidget_; }
+  ComparisonDock* comparisonDock() const { return comparisonDock_; }
 
   // What File > Save Session writes: the document's settings, the data source, the camera
   // and the layout.
@@ -103,6 +105,7 @@ private:
   CutPlaneDock* planeDock_ = nullptr;
   RenderSettingsDock* settingsDock_ = nullptr;
   CutPlaneWidget* planeWidget_ = nullptr;
+  ComparisonDock* comparisonDock_ = nullptr;
   std::optional<Session> pendingSession_;
   QMenu* recentMenu_ = nullptr;
   QMenu* presetMenu_ = nullptr;

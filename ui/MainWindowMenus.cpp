@@ -1,6 +1,7 @@
 // The main window's menus, the sample and recent-file lists and the shortcut overview.
 #include "MainWindow.h"
 
+#include "ComparisonDock.h"
 #include "ComparisonView.h"
 #include "CutPlaneDock.h"
 #include "CutPlaneWidget.h"
@@ -94,7 +95,7 @@ void MainWindow::buildMenus() {
   planeWidget->setObjectName("actionPlaneWidget");
   QMenu* docks = viewMenu->addMenu(tr("&Docks"));
   int dockKey = 3;
-  for (QDockWidget* d : std::initializer_list<QDockWidget*>{info_, tfDock_, levoyDock_, planeDock_, settingsDock_}) {
+  for (QDockWidget* d : std::initializer_list<QDockWidget*>{info_, tfDock_, levoyDock_, planeDock_, settingsDock_, comparisonDock_}) {
     QAction* toggle = d->toggleViewAction();
     toggle->setShortcut(QKeySequence(QString("Ctrl+%1").arg(dockKey++)));
     docks->addAction(toggle);
@@ -203,7 +204,7 @@ void MainWindow::showShortcuts() {
          "<tr><td>Ctrl+Shift+S</td><td>save screenshot</td></tr>"
          "<tr><td>Ctrl+S, Ctrl+Alt+O</td><td>save session, open session</td></tr>"
          "<tr><td>Ctrl+Z, Ctrl+Shift+Z</td><td>undo, redo transfer-function and plane edits</td></tr>"
-         "<tr><td>Ctrl+3 … Ctrl+7</td><td>show or hide the docks</td></tr>"
+         "<tr><td>Ctrl+3 … Ctrl+8</td><td>show or hide the docks (Ctrl+8: comparison)</td></tr>"
          "<tr><td>P</td><td>show or hide the cutting-plane widget (drag the plane or its arrow)</td></tr>"
          "</table>"));
 }

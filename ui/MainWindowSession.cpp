@@ -2,6 +2,7 @@
 // menus and loading in MainWindow.cpp.
 #include "MainWindow.h"
 
+#include "ComparisonDock.h"
 #include "ComparisonView.h"
 #include "CutPlaneDock.h"
 #include "CutPlaneWidget.h"
@@ -32,6 +33,7 @@ void MainWindow::buildDocks() {
   planeDock_ = new CutPlaneDock(document_, undo_, this);
   settingsDock_ = new RenderSettingsDock(document_, this);
   planeWidget_ = new CutPlaneWidget(view_, document_, undo_, this);
+  comparisonDock_ = new ComparisonDock(view_, document_, this);
   planeWidget_->setShown(QSettings().value("view/planeWidget", true).toBool());
   // Editors on the right beside the volume info, settings and plane on the left; tabs keep the
   // window within a 1280 x 800 screen.
@@ -39,6 +41,8 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(tfDock_, levoyDock_);
   addDockWidget(Qt::LeftDockWidgetArea, settingsDock_);
   tabifyDockWidget(settingsDock_, planeDock_);
+  tabifyDockWidget(planeDock_, comparisonDock_); // hidden until asked for (Ctrl+8): it renders offscreen
+  comparisonDock_->hide();
   tfDock_->raise();
   settingsDock_->raise();
   connect(tfDock_, &TransferFunctionDock::interacting, view_, &ComparisonView::setInteracting);

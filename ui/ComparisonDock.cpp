@@ -1,0 +1,279 @@
+#include "ComparisonDock.h"
+
+#include "ComparisonImageWidget.h"
+#include "ComparisonView.h"
+#include "Document.h"
+#include "RayProbePanel.h"
+#include "SceneSetup.h"
+#include "VtkViewport.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QJsonDocument>
+#include <QLabel>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <vtkRenderer.h>
+
+#include <cmath>
+
+namespace voxlab {
+namespace {
+
+QString number(double v, int decimals) {
+  return std::isinf(v) ? QStringLiteral("∞") : QString::number(v, 'f', decimals);
+}
+} // namespace
+
+ComparisonDock::ComparisonDock(ComparisonView* view, Document* document, QWidget* parent)
+    : QDockWidget(tr("Comparison"), parent), view_(view), document_(document) {
+  setObjectName("ComparisonDock");
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->addWidget(buildCompareGroup(body), 1);
+  layout->addWidget(buildTimingGroup(body));
+  layout->addWidget(buildReferenceGroup(body));
+  probe_ = new RayProbePanel(view_, body);
+  layout->addWidget(probe_);
+  setWidget(body);
+  connect(image_, &ComparisonImageWidget::pixelClicked, probe_, &RayProbePanel::probe);
+
+  debounce_ = new QTimer(this);
+  debounce_->setSingleShot(true);
+  debounce_->setInterval(kDebounceMs);
+  connect(debounce_, &QTimer::timeout, this, [this] {
+    if (isVisible() && auto_->isChecked() && !busy_) compare();
+  });
+  // The view changed: compare again once it has rested for a moment.
+  connect(view_->viewport(), &VtkViewport::frameRendered, this, &ComparisonDock::scheduleUpdate);
+  connect(document_, &Document::volumeChanged, this, [this] {
+    reference_ = {}; // a reference of another volume means nothing
+    referenceStatus_->setText(tr("No reference yet."));
+  });
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+    if (shown) scheduleUpdate();
+  });
+}
+
+ComparisonDock::~ComparisonDock() = default;
+
+void ComparisonDock::setTarget(Target target) { target_->setCurrentIndex(static_cast<int>(target)); }
+ComparisonDock::Target ComparisonDock::target() const { return static_cast<Target>(target_->currentIndex()); }
+
+void ComparisonDock::scheduleUpdate() {
+  if (!busy_ && isVisible() && auto_->isChecked()) debounce_->start();
+}
+
+void ComparisonDock::fail(const QString& why) {
+  lastError_ = why;
+  status_->setText(why);
+  emit compared(false);
+}
+
+QString ComparisonDock::sideName(Side side) const {
+  const Technique& t = view_->scene().technique(side);
+  return QString("%1 %2").arg(QString::fromStdString(view_->scene().mapperId(side)), QString::fromLatin1(core::modeName(t.mode)));
+}
+
+bool ComparisonDock::sideSize(int& width, int& height) {
+  // One side's pixels: the left renderer covers half the window side by side, all of it alone.
+  const int* size = view_->scene().renderer(Side::Left)->GetSize();
+  width = size[0];
+  height = size[1];
+  if (width < 16 || height < 16) {
+    fail(tr("The view is too small (or not shown yet) to compare."));
+    return false;
+  }
+  return true;
+}
+
+SidesRequest ComparisonDock::sidesRequest(int width, int height, int frames) const {
+  SidesRequest r;
+  ComparisonScene& scene = view_->scene();
+  for (Side side : {Side::Left, Side::Right}) {
+    ComparedSide& c = r.sides[static_cast<int>(side)];
+    c.mapper = scene.mapperId(side);
+    c.technique = scene.technique(side);
+    c.property = scene.property(side);
+  }
+  r.camera = scene.camera();
+  r.width = width;
+  r.height = height;
+  r.timedFrames = frames;
+  return r;
+}
+
+std::string ComparisonDock::referenceKey(Side side, int width, int height) const {
+  // Everything the reference of one side depends on: its render settings, the transfer functions,
+  // the plane, the camera and the size; not the mappers.
+  Session s = document_->session();
+  s.camera = captureCamera(view_->scene().camera());
+  s.sides[1 - static_cast<int>(side)] = SideSettings{};
+  s.sides[static_cast<int>(side)].mapper.clear();
+  s.sideBySide = true;
+  s.linked = false;
+  return QJsonDocument(sessionToJson(s)).toJson(QJsonDocument::Compact).toStdString() + "@" +
+         std::to_string(width) + "x" + std::to_string(height);
+}
+
+bool ComparisonDock::compare() { return render(0); }
+bool ComparisonDock::measure() { return render(frames_->value()); }
+
+bool ComparisonDock::render(int frames) {
+  if (busy_) return false;
+  if (!document_->hasVolume()) {
+    fail(tr("Open a volume to compare."));
+    return false;
+  }
+  int w = 0, h = 0;
+  if (!sideSize(w, h)) return false;
+  busy_ = true;
+  debounce_->stop();
+  if (frames > 0) timing_->setText(tr("Measuring %1 frames of each side…").arg(frames));
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  SidesResult r = renderSides(document_->volume(), sidesRequest(w, h, frames));
+  QApplication::restoreOverrideCursor();
+  busy_ = false;
+  if (!r.ok) {
+    fail(tr("Cannot render the sides: %1").arg(QString::fromStdString(r.error)));
+    return false;
+  }
+  sides_ = std::move(r);
+  showTiming();
+  return updateDifference();
+}
+
+void ComparisonDock::showTiming() {
+  const int n = sides_.timedFrames;
+  const QString how = n > 0 ? tr("median of %1 frames after a warm-up").arg(n) : tr("one frame, including uploads (press Measure)");
+  const double* ms = n > 0 ? sides_.medianFrameMs : sides_.firstFrameMs;
+  timing_->setText(tr("Left (%1): <b>%2 ms</b><br>Right (%3): <b>%4 ms</b><br>%5, offscreen at %6×%7 per side.")
+                       .arg(sideName(Side::Left)).arg(ms[0], 0, 'f', 1)
+                       .arg(sideName(Side::Right)).arg(ms[1], 0, 'f', 1)
+                       .arg(how).arg(sides_.image[0].width).arg(sides_.image[0].height));
+}
+
+bool ComparisonDock::updateDifference() {
+  const Target t = target();
+  const RgbImage* a = &sides_.image[0];
+  const RgbImage* b = &sides_.image[1];
+  QString nameA = tr("Left"), nameB = tr("Right");
+  status_->clear();
+  if (t != Target::LeftVsRight) {
+    const Side side = t == Target::LeftVsReference ? Side::Left : Side::Right;
+    if (!hasReference()) {
+      result_ = {};
+      image_->setImages({}, {}, {});
+      metricsLabel_->setText(tr("—"));
+      fail(tr("No reference yet: press Render Reference."));
+      return false;
+    }
+    a = &sides_.image[static_cast<int>(side)];
+    b = &reference_;
+    nameA = side == Side::Left ? tr("Left") : tr("Right");
+    nameB = tr("Reference");
+    if (referenceKey_ != referenceKey(side, a->width, a->height) || referenceSide_ != side) {
+      status_->setText(tr("The reference was made for %1; the view or the settings have changed since. "
+                          "Render it again for a fair comparison.").arg(referenceLabel_));
+    }
+  }
+  const auto mode = static_cast<core::DifferenceMode>(diffMode_->currentData().toInt());
+  DifferenceResult d = compareRgbImages(*a, *b, mode, static_cast<float>(heatMax_->value()));
+  if (!d.ok) {
+    result_ = {};
+    fail(QString::fromStdString(d.error));
+    return false;
+  }
+  result_ = std::move(d);
+  lastError_.clear();
+  const core::ImageComparison& m = result_.metrics;
+  metricsLabel_->setText(tr("<b>%1 vs %2</b><br>PSNR <b>%3 dB</b> · SSIM (Lab) <b>%4</b><br>"
+                            "max |error| <b>%5</b> of 255 · mean ΔE <b>%6</b> · max ΔE %7<br>"
+                            "largest pixel difference %8 (white at %9)")
+                             .arg(nameA, nameB, number(m.psnr, 2), QString::number(m.ssim, 'f', 4))
+                             .arg(m.maxAbsError).arg(number(m.meanDeltaE, 2), number(m.maxDeltaE, 1))
+                             .arg(result_.largest, 0, 'f', 1).arg(heatMax_->value(), 0, 'f', 1));
+  image_->setLabels(nameA, nameB);
+  image_->setImages(imageFromBottomUpRgb(a->pixels.data(), a->width, a->height),
+                    imageFromBottomUpRgb(b->pixels.data(), b->width, b->height),
+                    imageFromBottomUpRgb(result_.heat.data(), result_.width, result_.height));
+  emit compared(true);
+  return true;
+}
+
+bool ComparisonDock::renderReferenceNow() {
+  if (busy_) return false;
+  if (!document_->hasVolume()) {
+    fail(tr("Open a volume to render a reference of."));
+    return false;
+  }
+  int w = 0, h = 0;
+  if (!sideSize(w, h)) return false;
+  const Side side = target() == Target::RightVsReference ? Side::Right : Side::Left;
+  ReferenceRequest r;
+  const SidesRequest sides = sidesRequest(w, h, 0);
+  r.side = sides.sides[static_cast<int>(side)];
+  r.camera = sides.camera;
+  r.width = w;
+  r.height = h;
+  r.supersample = supersample_->value();
+  QProgressDialog progress(tr("Rendering the converged reference of the %1 side (%2×%3, %4 rays per pixel)…")
+                               .arg(side == Side::Left ? tr("left") : tr("right")).arg(w).arg(h)
+                               .arg(r.supersample * r.supersample),
+                           tr("Cancel"), 0, 1000, this);
+  progress.setObjectName("referenceProgress");
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(0);
+  progress.setValue(0);
+  cancelRequested_ = false;
+  busy_ = true;
+  debounce_->stop();
+  // The view stays as it is meanwhile: its GL context must not interleave with the reference's.
+  view_->viewport()->setUpdatesEnabled(false);
+  r.progress = [&](double fraction) {
+    progress.setValue(static_cast<int>(fraction * 1000));
+    emit referenceProgress(fraction);
+    QCoreApplication::processEvents();
+    return !progress.wasCanceled() && !cancelRequested_;
+  };
+  ReferenceResult result = voxlab::renderReference(document_->volume(), r);
+  view_->viewport()->setUpdatesEnabled(true);
+  busy_ = false;
+  progress.reset();
+  if (result.cancelled) {
+    referenceStatus_->setText(hasReference() ? tr("Cancelled; the previous reference (%1) stays.").arg(referenceLabel_)
+                                             : tr("Cancelled; no reference yet."));
+    return false;
+  }
+  if (!result.ok) {
+    fail(tr("Cannot render the reference: %1").arg(QString::fromStdString(result.error)));
+    return false;
+  }
+  reference_ = std::move(result.image);
+  referenceSide_ = side;
+  referenceKey_ = referenceKey(side, w, h);
+  referenceLabel_ = tr("the %1 side's settings (%2), %3×%4")
+                        .arg(side == Side::Left ? tr("left") : tr("right"),
+                             QString::fromLatin1(core::modeName(r.side.technique.mode)))
+                        .arg(w).arg(h);
+  referenceStatus_->setText(tr("Reference of %1, %2 rays per pixel, in %3 s.")
+                                .arg(referenceLabel_).arg(r.supersample * r.supersample)
+                                .arg(result.ms / 1000.0, 0, 'f', 1));
+  if (target() == Target::LeftVsRight) {
+    setTarget(side == Side::Left ? Target::LeftVsReference : Target::RightVsReference); // compares
+  }
+  return sides_.ok ? updateDifference() : compare();
+}
+
+} // namespace voxlab

@@ -1,0 +1,114 @@
+#pragma once
+// The comparison dock (issue 5): left against right, or either side against a converged
+// reference render, as a difference heat map (|dRGB| or dE76), PSNR, SSIM on Lab, the largest
+// error and the mean dE; a swipe and a flicker view of the two images; each side's median
+// frame time over N frames after a warm-up; and a ray probe of our mapper. Both sides are
+// rendered offscreen with the view's camera at one side's size (still quality, no labels), so
+// the numbers do not depend on what the window last drew. Computation lives in
+// app/SideComparison.h; this class only gathers the view's state and shows the results.
+#include <QDockWidget>
+
+#include <array>
+#include <memory>
+
+#include "SideComparison.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+class QTimer;
+
+namespace voxlab {
+
+class ComparisonImageWidget;
+class ComparisonView;
+class Document;
+class RayProbePanel;
+
+class ComparisonDock : public QDockWidget {
+  Q_OBJECT
+public:
+  static constexpr int kDebounceMs = 300; // after the view last rendered
+  enum class Target { LeftVsRight = 0, LeftVsReference = 1, RightVsReference = 2 };
+
+  ComparisonDock(ComparisonView* view, Document* document, QWidget* parent = nullptr);
+  ~ComparisonDock() override;
+
+  // Renders both sides and compares them as the target says; false (with the reason shown in
+  // the dock and in lastError()) when there is nothing to compare.
+  bool compare();
+  // As compare(), timing N frames of each side after a warm-up frame.
+  bool measure();
+  // Renders the reference with a progress dialog; false when cancelled or failed (then the
+  // previous reference, if any, stays).
+  bool renderReferenceNow();
+  void cancelReference() { cancelRequested_ = true; }
+
+  void setTarget(Target target);
+  Target target() const;
+  bool hasResult() const { return result_.ok; }
+  const core::ImageComparison& metrics() const { return result_.metrics; }
+  const DifferenceResult& result() const { return result_; }
+  bool hasReference() const { return !reference_.pixels.empty(); }
+  const RgbImage& referenceImage() const { return reference_; }
+  const SidesResult& sides() const { return sides_; }
+  const QString& lastError() const { return lastError_; }
+  ComparisonImageWidget* imageWidget() const { return image_; }
+  RayProbePanel* probePanel() const { return probe_; }
+
+signals:
+  void compared(bool ok);
+  void referenceProgress(double fraction);
+
+private:
+  QWidget* buildCompareGroup(QWidget* parent);
+  QWidget* buildTimingGroup(QWidget* parent);
+  QWidget* buildReferenceGroup(QWidget* parent);
+  bool sideSize(int& width, int& height);
+  SidesRequest sidesRequest(int width, int height, int frames) const;
+  bool render(int frames);
+  bool updateDifference(); // from the last images, no rendering
+  void showTiming();
+  void fail(const QString& why);
+  void scheduleUpdate();
+  void saveSettings() const;
+  QString sideName(Side side) const;
+  std::string referenceKey(Side side, int width, int height) const;
+
+  ComparisonView* view_;
+  Document* document_;
+  QComboBox* target_;
+  QPushButton* compare_;
+  QCheckBox* auto_;
+  QComboBox* display_;
+  QSlider* swipe_;
+  QComboBox* diffMode_;
+  QDoubleSpinBox* heatMax_;
+  ComparisonImageWidget* image_;
+  QLabel* metricsLabel_;
+  QLabel* status_;
+  QSpinBox* frames_;
+  QPushButton* measure_;
+  QLabel* timing_;
+  QPushButton* referenceButton_;
+  QSpinBox* supersample_;
+  QLabel* referenceStatus_;
+  RayProbePanel* probe_;
+  QTimer* debounce_;
+
+  SidesResult sides_;
+  DifferenceResult result_;
+  RgbImage reference_;
+  Side referenceSide_ = Side::Left;
+  std::string referenceKey_;
+  QString referenceLabel_;
+  QString lastError_;
+  bool busy_ = false;
+  bool cancelRequested_ = false;
+};
+
+} // namespace voxlab
