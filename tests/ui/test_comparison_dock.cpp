@@ -14,7 +14,9 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
+#include <QSettings>
 #include <QLabel>
 #include <QSlider>
 #include <QSpinBox>
@@ -203,4 +205,33 @@ TEST_CASE("comparison dock: the ray probe plots our mapper's samples", "[ui][gl]
   CHECK(std::abs(probed.at(0).at(0).toInt() - w / 2) <= 2);
   CHECK(probe->plot(Side::Left)->result().available);
   probe->setProbing(false);
+}
+
+// Not a test: the screenshot of the comparison dock in docs/ui.md (hidden from ctest; run as
+// docs/ui.md says). The default head CT, ours on the left against VTK's fixed-point mapper.
+TEST_CASE("docs/ui.md comparison dock screenshot", "[.comparison-docs]") {
+  app();
+  const QByteArray env = qgetenv("VOXLAB_DOCS_OUT");
+  const QString dir = env.isEmpty() ? QString::fromUtf8(VOXLAB_TEST_OUTPUT) + "/docs" : QString::fromUtf8(env);
+  QDir().mkpath(dir);
+  QSettings().clear();
+  WindowOptions options = cpuWindowOptions();
+  options.rightMapper = "fixedpoint";
+  MainWindow window(options);
+  REQUIRE(showAndLoad(window, {1280, 800}, {}));
+  ComparisonDock* dock = window.comparisonDock();
+  showDock(window);
+  dock->setFloating(true);
+  dock->resize(560, 980);
+  QTest::qWait(200);
+  window.view()->grab(ScreenshotScope::WholeView);
+  dock->findChild<QComboBox*>("comparisonDiffMode")->setCurrentIndex(1); // dE76
+  REQUIRE(dock->compare());
+  REQUIRE(dock->measure());
+  vtkRenderer* left = window.view()->scene().renderer(Side::Left);
+  dock->probePanel()->probe(left->GetSize()[0] / 2, left->GetSize()[1] / 2);
+  QTest::qWait(200);
+  const QString path = dir + "/comparison-dock.png";
+  REQUIRE(dock->grab().save(path, "PNG", 9));
+  std::printf("wrote %s\n", qPrintable(path));
 }
