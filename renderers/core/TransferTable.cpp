@@ -10,6 +10,7 @@ TransferTable::TransferTable(double lo, double hi, std::vector<Rgba> entries)
   if (entries_.empty()) {
     entries_.push_back(Rgba{});
   }
+  loF_ = static_cast<float>(lo);
   last_ = static_cast<float>(entries_.size() - 1);
   scale_ = hi > lo ? static_cast<float>(last_ / (hi - lo)) : 0.0f;
   countVisible();

@@ -21,7 +21,7 @@ public:
 
   // Nearest entry; values below lo / above hi clamp to the ends; NaN maps to the first entry.
   const Rgba& lookup(float v) const {
-    float x = (v - lo_) * scale_;
+    float x = (v - loF_) * scale_; // all float: no conversion on the sample path
     x = x > 0.0f ? x : 0.0f;
     x = x < last_ ? x : last_;
     return entries_[static_cast<std::size_t>(x + 0.5f)];
@@ -48,6 +48,7 @@ private:
   void countVisible();
   std::size_t entryIndex(float v, bool up) const;
   double lo_ = 0, hi_ = 1;
+  float loF_ = 0;
   float scale_ = 0, last_ = 0;
   std::vector<Rgba> entries_{Rgba{}};
   std::vector<std::uint32_t> visibleBefore_{0, 0}; // entries with opacity > 0 before index i
