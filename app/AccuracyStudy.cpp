@@ -23,6 +23,7 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkRenderWindow.h>
 #include <vtkVolumeMapper.h>
 #include <vtkVolumeProperty.h>
 
@@ -55,7 +56,7 @@ std::string accuracyUsage() {
          "       [--out DIR]\n"
          "Defaults: generated:marschner-lobb:64 (exact analytic reference) and the default head CT,\n"
          "modes composite and iso with shading, 256x256, 3 timed frames, reference 2x2 rays per pixel\n"
-         "at 1/8 of a quarter-voxel step, output in ./accuracy-results. --quick: fewer variants.\n";
+         "at a quarter of a quarter-voxel step, output in ./accuracy-results. --quick: fewer variants.\n";
 }
 
 namespace {
@@ -64,7 +65,7 @@ struct Options {
   std::vector<std::string> inputs;
   std::vector<std::string> modes{"composite", "iso"};
   int width = 256, height = 256, frames = 3, refSupersample = 2;
-  double refStepScale = 0.125;
+  double refStepScale = 0.25; // of the quarter-voxel frame step: 1/16 voxel
   bool quick = false;
   bool shade = true; // shaded composite and iso, so the gradient knobs matter
   std::string out = "accuracy-results";
@@ -273,6 +274,9 @@ int runAccuracyBench(const std::vector<std::string>& args) {
   }
   std::vector<AccuracyPoint> points;
   QJsonArray references;
+  vtkNew<vtkRenderWindow> window; // one for all renders (one X connection, one GL context)
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
   for (const std::string& input : o.inputs) {
     const LoadResult loaded = loadVolume(input);
     if (!loaded.ok) {
@@ -309,6 +313,7 @@ int runAccuracyBench(const std::vector<std::string>& args) {
         req.height = (o.height + v.coarsen - 1) / v.coarsen;
         req.timedFrames = frames;
         req.labels = false;
+        req.window = window;
         req.technique[0] = v.technique;
         req.technique[0].sampleDistance = v.stepVoxels * voxel;
         req.technique[0].interactiveAdjust = false;

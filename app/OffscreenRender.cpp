@@ -31,9 +31,12 @@ OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* p
     result.error = "image size must be between 16x16 and 8192x8192";
     return result;
   }
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
+  vtkSmartPointer<vtkRenderWindow> window = request.window;
+  if (!window) {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+  }
   window->SetSize(request.width, request.height);
   ComparisonScene scene(window);
   const bool twoSides = !request.rightMapper.empty();

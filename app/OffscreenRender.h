@@ -9,6 +9,7 @@
 #include "vtk/ImageCapture.h"
 
 class vtkCamera;
+class vtkRenderWindow;
 class vtkVolumeProperty;
 
 namespace voxlab {
@@ -30,6 +31,10 @@ struct OffscreenRequest {
   bool labels = true;
   Technique technique[2]; // left, right
   vtkVolumeProperty* rightProperty = nullptr; // null: the right side renders with `property` too
+  // An offscreen window to render into (resized to the request), kept by the caller: many
+  // renders in one process then share one X connection and GL context instead of opening one
+  // each (Xvfb refuses connections after a hundred or so). Null: a window of its own.
+  vtkRenderWindow* window = nullptr;
 };
 
 struct OffscreenResult {
