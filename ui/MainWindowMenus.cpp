@@ -199,7 +199,7 @@ void MainWindow::showShortcuts() {
          "<tr><td>Arrows / Shift + arrows</td><td>rotate / pan in steps</td></tr>"
          "<tr><td>+ / -</td><td>zoom in / out</td></tr>"
          "<tr><td>Ctrl+1 / Ctrl+2</td><td>single view / side by side</td></tr>"
-         "<tr><td>Alt+1 … Alt+5</td><td>transfer-function presets</td></tr>"
+         "<tr><td>Alt+1 … Alt+6</td><td>presets (transfer function and technique)</td></tr>"
          "<tr><td>Ctrl+O, Ctrl+Shift+O</td><td>open file, open DICOM folder</td></tr>"
          "<tr><td>Ctrl+Shift+S</td><td>save screenshot</td></tr>"
          "<tr><td>Ctrl+S, Ctrl+Alt+O</td><td>save session, open session</td></tr>"
