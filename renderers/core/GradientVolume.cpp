@@ -28,7 +28,7 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v, Gradien
   nx_ = v.nx;
   ny_ = v.ny;
   nz_ = v.nz;
-  g_.assign(static_cast<std::size_t>(v.voxelCount()), Gradient{});
+  std::vector<Gradient> g_(static_cast<std::size_t>(v.voxelCount())); // linear, bricked below
   float maxSq = 0.0f;
   const float sx = static_cast<float>(1.0 / v.spacing[0]);
   const float sy = static_cast<float>(1.0 / v.spacing[1]);
@@ -69,6 +69,26 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v, Gradien
     }
   }
   maxMagnitude_ = std::isfinite(maxSq) ? std::sqrt(maxSq) : 0.0f;
+  // Into 8^3-cell bricks with a one-voxel apron, four floats per voxel (x, y, z, 0): a cell's
+  // eight corners are two 32-byte pairs per row in one brick, and one vector load each.
+  auto bricks = [](int n) { return std::max(1, (n - 1 + kCells - 1) / kCells); };
+  bx_ = bricks(nx_);
+  by_ = bricks(ny_);
+  bz_ = bricks(nz_);
+  b_.assign(static_cast<std::size_t>(bx_) * by_ * bz_ * kVoxels * 4, 0.0f);
+  float* out = b_.data();
+  for (int bk = 0; bk < bz_; ++bk)
+    for (int bj = 0; bj < by_; ++bj)
+      for (int bi = 0; bi < bx_; ++bi)
+        for (int z = 0; z < kEdge; ++z)
+          for (int y = 0; y < kEdge; ++y)
+            for (int x = 0; x < kEdge; ++x, out += 4) {
+              const int sx2 = std::min(bi * kCells + x, nx_ - 1), sy2 = std::min(bj * kCells + y, ny_ - 1);
+              const int sz2 = std::min(bk * kCells + z, nz_ - 1);
+              const Gradient& g = g_[static_cast<std::size_t>(static_cast<std::int64_t>(sz2) * nx_ * ny_ +
+                                                              static_cast<std::int64_t>(sy2) * nx_ + sx2)];
+              out[0] = g.x, out[1] = g.y, out[2] = g.z, out[3] = 0.0f;
+            }
 }
 
 Gradient GradientVolume::sampleNearest(double x, double y, double z) const {
@@ -78,11 +98,14 @@ Gradient GradientVolume::sampleNearest(double x, double y, double z) const {
 
 float GradientVolume::maxMagnitude(const Mat3& n) const {
   double maxSq = 0.0;
-  for (const Gradient& g : g_) {
-    const Vec3 w = n * Vec3{g.x, g.y, g.z};
-    const double m = dot(w, w);
-    if (m > maxSq && m <= DBL_MAX) maxSq = m; // skips NaN and Inf
-  }
+  for (int z = 0; z < nz_; ++z)
+    for (int y = 0; y < ny_; ++y)
+      for (int x = 0; x < nx_; ++x) {
+        const Gradient g = at(x, y, z);
+        const Vec3 w = n * Vec3{g.x, g.y, g.z};
+        const double m = dot(w, w);
+        if (m > maxSq && m <= DBL_MAX) maxSq = m; // skips NaN and Inf
+      }
   return static_cast<float>(std::sqrt(maxSq));
 }
 
