@@ -67,4 +67,26 @@ Ray subpixelRay(const FrameGeometry& g, double px, double py, const int dims[3],
   return r;
 }
 
+PlaneSplit splitAtPlane(const Ray& ray, const CutPlane& plane) {
+  PlaneSplit out;
+  if (!ray.hit()) return out;
+  // Signed distance to the plane along the ray: offset + t * rate (world units).
+  const double nl = length(plane.normal);
+  const Vec3 un = nl > 0 ? plane.normal * (1.0 / nl) : Vec3{0, 0, 1};
+  const double offset = dot(ray.worldOrigin - plane.point, un);
+  const double rate = dot(ray.worldDirection, un);
+  auto sideAt = [&](double t) { return offset + t * rate >= 0.0; };
+  const double tPlane = rate != 0.0 ? -offset / rate : -1.0;
+  if (rate == 0.0 || !(tPlane > ray.tNear && tPlane < ray.tFar)) {
+    out.count = 1;
+    out.front[0] = sideAt(0.5 * (ray.tNear + ray.tFar));
+    out.t0[0] = ray.tNear, out.t1[0] = ray.tFar;
+  } else {
+    out.count = 2;
+    out.front[0] = sideAt(ray.tNear), out.t0[0] = ray.tNear, out.t1[0] = tPlane;
+    out.front[1] = sideAt(ray.tFar), out.t0[1] = tPlane, out.t1[1] = ray.tFar;
+  }
+  return out;
+}
+
 } // namespace voxlab::core

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/Math.h"
+#include "core/RenderParams.h"
 
 namespace voxlab::core {
 
@@ -40,6 +41,16 @@ struct FrameGeometry {
 // `maxDistance` (world units from the near plane) ends the ray early, e.g. at opaque geometry.
 Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3],
              double maxDistance = INFINITY);
+// How the cutting plane divides a ray's [tNear, tFar]: one or two segments in ray order, each
+// on the plane's front side (where the normal points) or behind it. Shared by the ray caster
+// and the reference so both split exactly alike.
+struct PlaneSplit {
+  int count = 0;
+  bool front[2] = {true, true};
+  double t0[2] = {0, 0}, t1[2] = {0, 0};
+};
+PlaneSplit splitAtPlane(const Ray& ray, const CutPlane& plane);
+
 // The same through any point of the image: (px + 0.5, py + 0.5) is pixel (px, py)'s centre.
 Ray subpixelRay(const FrameGeometry& g, double px, double py, const int dims[3],
                 double maxDistance = INFINITY);

@@ -260,24 +260,11 @@ Rgba RayCaster::castRay(const Ray& ray) const {
     frontFn_(s, frame_, front_, ray, ray.tNear, ray.tFar, acc);
     return {acc.r, acc.g, acc.b, acc.a};
   }
-  // Signed distance to the plane along the ray: offset + t * rate (world units).
-  const Vec3 n = params_.plane.normal;
-  const double nl = length(n);
-  const Vec3 un = nl > 0 ? n * (1.0 / nl) : Vec3{0, 0, 1};
-  const double offset = dot(ray.worldOrigin - params_.plane.point, un);
-  const double rate = dot(ray.worldDirection, un);
-  auto sideAt = [&](double t) { return offset + t * rate >= 0.0; }; // true: front side
-  auto run = [&](bool frontSide, double a, double b) {
-    if (b < a || acc.a >= frame_.earlyTerminationAlpha) return;
-    if (frontSide) frontFn_(s, frame_, front_, ray, a, b, acc);
-    else backFn_(s, frame_, back_, ray, a, b, acc);
-  };
-  const double tPlane = rate != 0.0 ? -offset / rate : -1.0;
-  if (rate == 0.0 || !(tPlane > ray.tNear && tPlane < ray.tFar)) {
-    run(sideAt(0.5 * (ray.tNear + ray.tFar)), ray.tNear, ray.tFar);
-  } else {
-    run(sideAt(ray.tNear), ray.tNear, tPlane);
-    run(sideAt(ray.tFar), tPlane, ray.tFar);
+  const PlaneSplit split = splitAtPlane(ray, params_.plane);
+  for (int i = 0; i < split.count; ++i) {
+    if (split.t1[i] < split.t0[i] || acc.a >= frame_.earlyTerminationAlpha) continue;
+    if (split.front[i]) frontFn_(s, frame_, front_, ray, split.t0[i], split.t1[i], acc);
+    else backFn_(s, frame_, back_, ray, split.t0[i], split.t1[i], acc);
   }
   return {acc.r, acc.g, acc.b, acc.a};
 }

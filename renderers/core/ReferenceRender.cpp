@@ -219,21 +219,10 @@ template <class F> struct Integrator {
       segment(p.front, ray, ray.tNear, ray.tFar, acc);
       return {acc.r, acc.g, acc.b, acc.a};
     }
-    const Vec3 nrm = p.plane.normal;
-    const double nl = length(nrm);
-    const Vec3 un = nl > 0 ? nrm * (1.0 / nl) : Vec3{0, 0, 1};
-    const double offset = dot(ray.worldOrigin - p.plane.point, un), rate = dot(ray.worldDirection, un);
-    auto sideAt = [&](double t) { return offset + t * rate >= 0.0; };
-    auto run = [&](bool front, double a, double b) {
-      if (b < a || acc.a >= kOpaque) return;
-      segment(front ? p.front : p.back, ray, a, b, acc);
-    };
-    const double tPlane = rate != 0.0 ? -offset / rate : -1.0;
-    if (rate == 0.0 || !(tPlane > ray.tNear && tPlane < ray.tFar)) {
-      run(sideAt(0.5 * (ray.tNear + ray.tFar)), ray.tNear, ray.tFar);
-    } else {
-      run(sideAt(ray.tNear), ray.tNear, tPlane);
-      run(sideAt(ray.tFar), tPlane, ray.tFar);
+    const PlaneSplit split = splitAtPlane(ray, p.plane);
+    for (int i = 0; i < split.count; ++i) {
+      if (split.t1[i] < split.t0[i] || acc.a >= kOpaque) continue;
+      segment(split.front[i] ? p.front : p.back, ray, split.t0[i], split.t1[i], acc);
     }
     return {acc.r, acc.g, acc.b, acc.a};
   }
