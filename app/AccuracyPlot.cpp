@@ -19,13 +19,9 @@ QColor colourOf(const std::string& mapper) {
 }
 } // namespace
 
-bool writeAccuracyPlot(const std::vector<AccuracyPoint>& points, const std::string& title,
-                       const std::string& path, std::string& error) {
-  if (points.empty()) {
-    error = "nothing to plot for " + path;
-    return false;
-  }
-  const int W = 1000, H = 640, left = 80, right = 30, top = 50, bottom = 60;
+QImage drawAccuracyPlot(const std::vector<AccuracyPoint>& points, const std::string& title) {
+  if (points.empty()) return {};
+  const int W = kAccuracyPlotWidth, H = kAccuracyPlotHeight, left = 80, right = 30, top = 50, bottom = 60;
   QImage img(W, H, QImage::Format_RGB32);
   img.fill(Qt::white);
   QPainter p(&img);
@@ -114,6 +110,16 @@ bool writeAccuracyPlot(const std::vector<AccuracyPoint>& points, const std::stri
     ly += 18;
   }
   p.end();
+  return img;
+}
+
+bool writeAccuracyPlot(const std::vector<AccuracyPoint>& points, const std::string& title,
+                       const std::string& path, std::string& error) {
+  if (points.empty()) {
+    error = "nothing to plot for " + path;
+    return false;
+  }
+  const QImage img = drawAccuracyPlot(points, title);
   if (!img.save(QString::fromStdString(path), "PNG")) {
     error = "cannot write " + path;
     return false;

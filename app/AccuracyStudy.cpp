@@ -24,6 +24,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
+#include <vtkCamera.h>
 #include <vtkVolumeMapper.h>
 #include <vtkVolumeProperty.h>
 
@@ -261,6 +262,168 @@ std::string slug(const std::string& s) {
 
 } // namespace
 
+std::string accuracyCsv(const std::vector<AccuracyPoint>& points) {
+  std::ostringstream csv;
+  csv << "dataset,mode,mapper,variant,interpolation,step_voxels,ms,psnr_db,ssim_lab,mean_delta_e,max_delta_e,pareto\n";
+  for (const AccuracyPoint& p : points) {
+    csv << '"' << p.dataset << "\"," << p.mode << ',' << p.mapper << ",\"" << p.variant << "\"," << p.interpolation
+        << ',' << p.stepVoxels << ',' << p.ms << ',' << p.psnr << ',' << p.ssim << ',' << p.meanDeltaE << ','
+        << p.maxDeltaE << ',' << (p.pareto ? 1 : 0) << '\n';
+  }
+  return csv.str();
+}
+
+bool writeAccuracyCsv(const std::vector<AccuracyPoint>& points, const std::string& path, std::string& error) {
+  return writeFile(QString::fromStdString(path), QByteArray::fromStdString(accuracyCsv(points)), error);
+}
+
+std::vector<AccuracyPoint> studyScene(const LoadedVolume& vol, vtkVolumeProperty* sourceProperty, vtkCamera* camera,
+                                      const std::string& mode, const StudyOptions& o,
+                                      const StudyProgress& progress, vtkRenderWindow* sharedWindow,
+                                      std::string& error, double* referenceMs) {
+  error.clear();
+  std::vector<AccuracyPoint> points;
+  if (!vol.image || !sourceProperty) {
+    error = "no volume or no transfer function to study";
+    return points;
+  }
+  if (o.width < 16 || o.height < 16) {
+    error = "the study's images must be at least 16x16";
+    return points;
+  }
+  vtkNew<vtkRenderWindow> ownWindow;
+  vtkRenderWindow* window = sharedWindow;
+  if (!window) {
+    ownWindow->SetOffScreenRendering(1);
+    ownWindow->SetMultiSamples(0);
+    window = ownWindow;
+  }
+  vtkNew<vtkVolumeProperty> property; // VTK's isosurface value goes on this copy
+  property->DeepCopy(sourceProperty);
+  const std::string dataset = vol.displayName.empty() ? vol.source : vol.displayName;
+  const bool ml = vol.source.rfind("generated:marschner-lobb", 0) == 0;
+  int dims[3];
+  vol.image->GetDimensions(dims);
+  std::function<double(double, double, double)> exact;
+  if (ml) { // the analytic signal at index-space positions: the exact truth
+    const double s = 2.0 / std::max(1, dims[0] - 1);
+    exact = [s](double x, double y, double z) {
+      return core::evaluateField(core::AnalyticFieldKind::MarschnerLobb, -1 + s * x, -1 + s * y, -1 + s * z);
+    };
+  }
+  const double voxel = minSpacing(vol);
+  const float iso = !std::isnan(o.isoValue) ? o.isoValue
+                    : ml                    ? 0.5f
+                                            : autoIsoValue(property, vol.info.range[0], vol.info.range[1]);
+  core::RenderMode m = core::RenderMode::Composite;
+  core::parseMode(mode, m);
+  const std::vector<Variant> variants = variantsFor(mode, o.quick);
+  // The reference as a share of the study's work, the rest one part per variant.
+  constexpr double kReferenceShare = 0.3;
+  bool cancelled = false;
+  auto report = [&](double fraction, const std::string& what) {
+    if (cancelled) return false;
+    if (progress && !progress(fraction, what)) cancelled = true;
+    window->MakeCurrent(); // the caller's event loop may have made another context current
+    return !cancelled;
+  };
+  auto render = [&](const Variant& v, int frames) {
+    OffscreenRequest req;
+    req.leftMapper = v.mapper;
+    req.width = (o.width + v.coarsen - 1) / v.coarsen;
+    req.height = (o.height + v.coarsen - 1) / v.coarsen;
+    req.timedFrames = frames;
+    req.labels = false;
+    req.window = window;
+    req.camera = camera;
+    req.technique[0] = v.technique;
+    req.technique[0].sampleDistance = v.stepVoxels * voxel;
+    req.technique[0].interactiveAdjust = false;
+    req.technique[0].front.isoValue = iso;
+    if (v.mapper != "voxlab") {
+      // VTK's own isosurface (GPU mapper): the same value through the property.
+      if (m == core::RenderMode::Isosurface) property->GetIsoSurfaceValues()->SetValue(0, iso);
+    }
+    OffscreenResult r = renderOffscreen(vol, property, req);
+    if (r.ok && v.coarsen > 1) r.image = enlarge(r.image, v.coarsen, o.width, o.height);
+    return r;
+  };
+  // The reference: our mapper's reference mode at a quarter-voxel frame step.
+  Variant ref;
+  ref.mapper = "voxlab";
+  ref.stepVoxels = 0.25;
+  ref.technique.mode = m;
+  ref.technique.reference = true;
+  ref.technique.referenceSupersample = o.refSupersample;
+  ref.technique.referenceStepScale = o.refStepScale;
+  ref.technique.referenceField = exact;
+  int lastPercent = -10;
+  ref.technique.referenceProgress = [&](double f) {
+    if (o.print) {
+      const int p = static_cast<int>(f * 100);
+      if (p >= lastPercent + 10) {
+        std::fprintf(stderr, "  reference %s: %d%%\n", mode.c_str(), p);
+        lastPercent = p;
+      }
+    }
+    return report(f * kReferenceShare, "reference");
+  };
+  if (!report(0.0, "reference")) {
+    error = "cancelled";
+    return {};
+  }
+  const OffscreenResult reference = render(ref, 0);
+  if (cancelled) {
+    error = "cancelled";
+    return {};
+  }
+  if (!reference.ok) {
+    error = "reference failed: " + reference.error;
+    return {};
+  }
+  if (o.print) std::printf("  %s reference: %.1f s\n", mode.c_str(), reference.firstFrameMs[0] / 1000.0);
+  if (referenceMs) *referenceMs = reference.firstFrameMs[0];
+  if (!o.referencePng.empty()) {
+    std::string err;
+    writePng(reference.image, o.referencePng, err);
+  }
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const Variant& v = variants[i];
+    if (!report(kReferenceShare + (1.0 - kReferenceShare) * static_cast<double>(i) / variants.size(), v.name)) {
+      error = "cancelled";
+      return {};
+    }
+    const OffscreenResult r = render(v, o.frames);
+    if (!r.ok) {
+      if (o.print) std::printf("  %-40s FAILED: %s\n", v.name.c_str(), r.error.c_str());
+      continue;
+    }
+    const core::ImageComparison c = core::compareImagesDetailed(r.image.pixels.data(), reference.image.pixels.data(),
+                                                                o.width, o.height, 3, 3);
+    AccuracyPoint p;
+    p.dataset = dataset;
+    p.mode = mode;
+    p.mapper = v.mapper;
+    p.variant = v.name;
+    p.interpolation = v.interpolation;
+    p.stepVoxels = v.stepVoxels;
+    p.ms = r.medianFrameMs[0];
+    p.psnr = c.psnr;
+    p.ssim = c.ssim;
+    p.meanDeltaE = c.meanDeltaE;
+    p.maxDeltaE = c.maxDeltaE;
+    points.push_back(p);
+    if (o.print) {
+      std::printf("  %-44s %8.1f ms  PSNR %5.1f dB  SSIM %.4f  mean dE %.2f\n", v.name.c_str(), p.ms, p.psnr, p.ssim,
+                  p.meanDeltaE);
+      std::fflush(stdout);
+    }
+  }
+  report(1.0, "done");
+  markParetoFront(points);
+  return points;
+}
+
 int runAccuracyBench(const std::vector<std::string>& args) {
   Options o;
   std::string error;
@@ -292,108 +455,38 @@ int runAccuracyBench(const std::vector<std::string>& args) {
     const bool ml = input.rfind("generated:marschner-lobb", 0) == 0;
     int dims[3];
     vol.image->GetDimensions(dims);
-    std::function<double(double, double, double)> exact;
-    if (ml) { // the analytic signal at index-space positions: the exact truth
-      const double s = 2.0 / (dims[0] - 1);
-      exact = [s](double x, double y, double z) {
-        return core::evaluateField(core::AnalyticFieldKind::MarschnerLobb, -1 + s * x, -1 + s * y, -1 + s * z);
-      };
-    }
-    const double voxel = minSpacing(vol);
     const float iso = ml ? 0.5f : autoIsoValue(property, vol.info.range[0], vol.info.range[1]);
     std::printf("%s: %dx%dx%d, preset %s, iso %.4g, reference %s\n", dataset.c_str(), dims[0], dims[1], dims[2],
                 preset.id.c_str(), iso, ml ? "exact analytic field" : "Catmull-Rom of the voxels");
+    StudyOptions so;
+    so.width = o.width;
+    so.height = o.height;
+    so.frames = o.frames;
+    so.refSupersample = o.refSupersample;
+    so.refStepScale = o.refStepScale;
+    so.quick = o.quick;
+    so.isoValue = iso;
+    so.print = true;
     for (const std::string& mode : o.modes) {
-      core::RenderMode m = core::RenderMode::Composite;
-      core::parseMode(mode, m);
-      auto render = [&](const Variant& v, int frames) {
-        OffscreenRequest req;
-        req.leftMapper = v.mapper;
-        req.width = (o.width + v.coarsen - 1) / v.coarsen;
-        req.height = (o.height + v.coarsen - 1) / v.coarsen;
-        req.timedFrames = frames;
-        req.labels = false;
-        req.window = window;
-        req.technique[0] = v.technique;
-        req.technique[0].sampleDistance = v.stepVoxels * voxel;
-        req.technique[0].interactiveAdjust = false;
-        req.technique[0].front.isoValue = iso;
-        if (v.mapper != "voxlab") {
-          // VTK's own isosurface (GPU mapper): the same value through the property.
-          if (m == core::RenderMode::Isosurface) property->GetIsoSurfaceValues()->SetValue(0, iso);
-        }
-        OffscreenResult r = renderOffscreen(vol, property, req);
-        if (r.ok && v.coarsen > 1) r.image = enlarge(r.image, v.coarsen, o.width, o.height);
-        return r;
-      };
-      // The reference: our mapper's reference mode at a quarter-voxel frame step.
-      Variant ref;
-      ref.mapper = "voxlab";
-      ref.stepVoxels = 0.25;
-      ref.technique.mode = m;
-      ref.technique.reference = true;
-      ref.technique.referenceSupersample = o.refSupersample;
-      ref.technique.referenceStepScale = o.refStepScale;
-      ref.technique.referenceField = exact;
-      int lastPercent = -10;
-      ref.technique.referenceProgress = [&](double f) {
-        const int p = static_cast<int>(f * 100);
-        if (p >= lastPercent + 10) {
-          std::fprintf(stderr, "  reference %s: %d%%\n", mode.c_str(), p);
-          lastPercent = p;
-        }
-        return true;
-      };
-      const OffscreenResult reference = render(ref, 0);
-      if (!reference.ok) {
-        std::fprintf(stderr, "voxlab bench accuracy: reference failed: %s\n", reference.error.c_str());
+      so.referencePng = o.out + "/" + slug(dataset) + "-" + mode + "-reference.png";
+      double referenceMs = 0.0;
+      const std::vector<AccuracyPoint> got =
+          studyScene(vol, property, nullptr, mode, so, nullptr, window, error, &referenceMs);
+      if (!error.empty()) {
+        std::fprintf(stderr, "voxlab bench accuracy: %s\n", error.c_str());
         return 1;
       }
-      std::printf("  %s reference: %.1f s\n", mode.c_str(), reference.firstFrameMs[0] / 1000.0);
       references.append(QJsonObject{{"dataset", QString::fromStdString(dataset)},
                                     {"mode", QString::fromStdString(mode)},
-                                    {"seconds", reference.firstFrameMs[0] / 1000.0},
+                                    {"seconds", referenceMs / 1000.0},
                                     {"exact_field", ml}});
-      std::string err;
-      writePng(reference.image, o.out + "/" + slug(dataset) + "-" + mode + "-reference.png", err);
-      for (const Variant& v : variantsFor(mode, o.quick)) {
-        const OffscreenResult r = render(v, o.frames);
-        if (!r.ok) {
-          std::printf("  %-40s FAILED: %s\n", v.name.c_str(), r.error.c_str());
-          continue;
-        }
-        const core::ImageComparison c = core::compareImagesDetailed(
-            r.image.pixels.data(), reference.image.pixels.data(), o.width, o.height, 3, 3);
-        AccuracyPoint p;
-        p.dataset = dataset;
-        p.mode = mode;
-        p.mapper = v.mapper;
-        p.variant = v.name;
-        p.interpolation = v.interpolation;
-        p.stepVoxels = v.stepVoxels;
-        p.ms = r.medianFrameMs[0];
-        p.psnr = c.psnr;
-        p.ssim = c.ssim;
-        p.meanDeltaE = c.meanDeltaE;
-        p.maxDeltaE = c.maxDeltaE;
-        points.push_back(p);
-        std::printf("  %-44s %8.1f ms  PSNR %5.1f dB  SSIM %.4f  mean dE %.2f\n", v.name.c_str(), p.ms, p.psnr,
-                    p.ssim, p.meanDeltaE);
-        std::fflush(stdout);
-      }
+      points.insert(points.end(), got.begin(), got.end());
     }
   }
   markParetoFront(points);
   // Tables.
-  std::ostringstream csv;
-  csv << "dataset,mode,mapper,variant,interpolation,step_voxels,ms,psnr_db,ssim_lab,mean_delta_e,max_delta_e,pareto\n";
   QJsonArray rows;
-  for (const AccuracyPoint& p : points) {
-    csv << '"' << p.dataset << "\"," << p.mode << ',' << p.mapper << ",\"" << p.variant << "\"," << p.interpolation
-        << ',' << p.stepVoxels << ',' << p.ms << ',' << p.psnr << ',' << p.ssim << ',' << p.meanDeltaE << ','
-        << p.maxDeltaE << ',' << (p.pareto ? 1 : 0) << '\n';
-    rows.append(toJson(p));
-  }
+  for (const AccuracyPoint& p : points) rows.append(toJson(p));
   const QJsonObject doc{{"generated", QDateTime::currentDateTimeUtc().toString(Qt::ISODate)},
                         {"machine", QSysInfo::prettyProductName() + " " + QSysInfo::currentCpuArchitecture()},
                         {"size", QJsonArray{o.width, o.height}},
@@ -401,7 +494,7 @@ int runAccuracyBench(const std::vector<std::string>& args) {
                         {"references", references},
                         {"results", rows}};
   const QString out = QString::fromStdString(o.out);
-  if (!writeFile(out + "/accuracy.csv", QByteArray::fromStdString(csv.str()), error) ||
+  if (!writeFile(out + "/accuracy.csv", QByteArray::fromStdString(accuracyCsv(points)), error) ||
       !writeFile(out + "/accuracy.json", QJsonDocument(doc).toJson(), error)) {
     std::fprintf(stderr, "voxlab bench accuracy: %s\n", error.c_str());
     return 1;

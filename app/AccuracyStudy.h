@@ -4,8 +4,17 @@
 // the same camera, transfer function and image size, and measures each image's error against
 // the reference and its median frame time. Writes a CSV and a JSON table and one PNG plot of
 // error against time per data set and mode, with the Pareto front marked.
+#include <functional>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include "VolumeLoader.h"
+#include "vtk/ImageCapture.h"
+
+class vtkCamera;
+class vtkRenderWindow;
+class vtkVolumeProperty;
 
 namespace voxlab {
 
@@ -21,6 +30,38 @@ struct AccuracyPoint {
 // Marks the points no other point of the same data set and mode dominates (lower or equal
 // time and mean dE, one strictly lower).
 void markParetoFront(std::vector<AccuracyPoint>& points);
+
+// How one scene is studied: the image size, the timing, the reference's quality and the
+// variant set.
+struct StudyOptions {
+  int width = 256, height = 256;
+  int frames = 3;                   // timed frames after the warm-up, for the median
+  int refSupersample = 2;           // reference rays per pixel along each axis
+  double refStepScale = 0.25;       // of the quarter-voxel frame step: 1/16 voxel
+  bool quick = false;               // fewer variants
+  float isoValue = std::numeric_limits<float>::quiet_NaN(); // NaN: 0.5 for Marschner-Lobb, else auto
+  bool print = false;               // the command's lines on stdout, the reference's percentages on stderr
+  std::string referencePng;         // when set, the reference image is written there
+};
+
+// Called with the fraction of the study done and what comes next; false cancels. On the
+// calling thread, between renders and during the reference (the caller may run its event loop).
+using StudyProgress = std::function<bool(double fraction, const std::string& what)>;
+
+// One data set and mode: the reference of the scene (our mapper's converged render; the exact
+// analytic field for a generated Marschner-Lobb volume), then each variant of the mode timed and
+// compared with it. The property is copied (VTK's isosurface value is set on the copy); a null
+// camera means the default view (placeCamera with no move); a null window means one of its own.
+// Returns the points with the Pareto front marked; empty with `error` set when the reference
+// fails or the study is cancelled (error "cancelled").
+std::vector<AccuracyPoint> studyScene(const LoadedVolume& volume, vtkVolumeProperty* property, vtkCamera* camera,
+                                      const std::string& mode, const StudyOptions& options,
+                                      const StudyProgress& progress, vtkRenderWindow* window,
+                                      std::string& error, double* referenceMs = nullptr);
+
+// The points as the command's CSV table, header included.
+std::string accuracyCsv(const std::vector<AccuracyPoint>& points);
+bool writeAccuracyCsv(const std::vector<AccuracyPoint>& points, const std::string& path, std::string& error);
 
 // The command: returns the exit code. Needs a display (the caller re-executes under Xvfb) and
 // a QGuiApplication for the plots (the caller makes one).

@@ -1,7 +1,16 @@
-// The accuracy study's Pareto front on hand-made points.
+// The accuracy study's Pareto front on hand-made points, and one scene's study.
 #include <catch2/catch.hpp>
 
 #include "AccuracyStudy.h"
+#include "TransferPreset.h"
+#include "VolumeLoader.h"
+
+#include <vtkNew.h>
+#include <vtkVolumeProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 
 using voxlab::AccuracyPoint;
 
@@ -35,4 +44,54 @@ TEST_CASE("the Pareto front keeps exactly the points nothing beats on both time 
   voxlab::markParetoFront(same);
   CHECK(same[0].pareto);
   CHECK(same[1].pareto);
+}
+
+// The per-scene study on a tiny Marschner-Lobb volume (needs a display: GL for VTK's mappers).
+TEST_CASE("studyScene on a small Marschner-Lobb volume gives finite errors and a front", "[app][accuracy][gl]") {
+  if (!std::getenv("DISPLAY")) {
+    WARN("no DISPLAY: skipped (run under xvfb-run)");
+    return;
+  }
+  const voxlab::LoadResult loaded = voxlab::loadVolume("generated:marschner-lobb:16");
+  REQUIRE(loaded.ok);
+  const voxlab::LoadedVolume& vol = loaded.volume;
+  vtkNew<vtkVolumeProperty> property;
+  voxlab::applyPreset(voxlab::defaultPresetFor(vol.info.modality, vol.info.range[0]), vol.info.range[0],
+                      vol.info.range[1], property);
+  voxlab::StudyOptions o;
+  o.width = o.height = 32;
+  o.frames = 1;
+  o.refSupersample = 1;
+  o.quick = true;
+  std::vector<double> fractions;
+  std::string error;
+  const std::vector<AccuracyPoint> points = voxlab::studyScene(
+      vol, property, nullptr, "composite", o,
+      [&](double f, const std::string&) {
+        fractions.push_back(f);
+        return true;
+      },
+      nullptr, error);
+  INFO(error);
+  REQUIRE(error.empty());
+  REQUIRE(points.size() > 5);
+  bool front = false;
+  for (const AccuracyPoint& p : points) {
+    INFO(p.variant);
+    CHECK(p.mode == "composite");
+    CHECK(std::isfinite(p.meanDeltaE));
+    CHECK(p.meanDeltaE >= 0.0);
+    CHECK(p.ms > 0.0);
+    front = front || p.pareto;
+  }
+  CHECK(front);
+  REQUIRE(fractions.size() > 2);
+  CHECK(std::is_sorted(fractions.begin(), fractions.end()));
+  CHECK(fractions.back() == 1.0);
+
+  // Cancelled at the first report: nothing, and says so.
+  const std::vector<AccuracyPoint> none = voxlab::studyScene(
+      vol, property, nullptr, "composite", o, [](double, const std::string&) { return false; }, nullptr, error);
+  CHECK(none.empty());
+  CHECK(error == "cancelled");
 }
