@@ -44,6 +44,7 @@ ComparisonDock::ComparisonDock(ComparisonView* view, Document* document, QWidget
   layout->addWidget(buildCompareGroup(body), 1);
   layout->addWidget(buildTimingGroup(body));
   layout->addWidget(buildReferenceGroup(body));
+  layout->addWidget(buildAccuracyGroup(body));
   probe_ = new RayProbePanel(view_, body);
   layout->addWidget(probe_);
   setWidget(body);

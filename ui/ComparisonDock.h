@@ -6,14 +6,18 @@
 // rendered offscreen with the view's camera at one side's size (still quality, no labels), so
 // the numbers do not depend on what the window last drew. Computation lives in
 // app/SideComparison.h; this class only gathers the view's state and shows the results.
+// "Error vs time…" runs the accuracy study (app/AccuracyStudy.h) on the current scene.
 #include <QDockWidget>
+#include <QImage>
 
 #include <array>
 #include <memory>
 
+#include "AccuracyStudy.h"
 #include "SideComparison.h"
 
 class QCheckBox;
+class QDialog;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -47,6 +51,17 @@ public:
   // previous reference, if any, stays).
   bool renderReferenceNow();
   void cancelReference() { cancelRequested_ = true; }
+  // The accuracy study of the current scene (the view's camera, the left side's transfer
+  // function and mode, kStudySize pixels, the quick variant set unless "full" is checked), with
+  // a progress dialog; then shows the error-vs-time plot. False when cancelled or failed (then
+  // the previous plot, if any, stays).
+  static constexpr int kStudySize = 192;
+  bool runAccuracyStudy();
+  void cancelAccuracyStudy() { cancelRequested_ = true; }
+  const std::vector<AccuracyPoint>& accuracyPoints() const { return accuracyPoints_; }
+  const QImage& accuracyPlot() const { return accuracyPlot_; }
+  QDialog* accuracyPlotDialog() const { return plotDialog_; }
+  bool saveAccuracyCsv(const QString& path);
 
   void setTarget(Target target);
   Target target() const;
@@ -63,11 +78,14 @@ public:
 signals:
   void compared(bool ok);
   void referenceProgress(double fraction);
+  void accuracyProgress(double fraction);
 
 private:
   QWidget* buildCompareGroup(QWidget* parent);
   QWidget* buildTimingGroup(QWidget* parent);
   QWidget* buildReferenceGroup(QWidget* parent);
+  QWidget* buildAccuracyGroup(QWidget* parent);
+  void showAccuracyPlot();
   bool sideSize(int& width, int& height);
   SidesRequest sidesRequest(int width, int height, int frames) const;
   bool render(int frames);
@@ -97,6 +115,11 @@ private:
   QPushButton* referenceButton_;
   QSpinBox* supersample_;
   QLabel* referenceStatus_;
+  QPushButton* accuracyButton_;
+  QCheckBox* accuracyFull_;
+  QLabel* accuracyStatus_;
+  QDialog* plotDialog_ = nullptr;
+  QLabel* plotImage_ = nullptr;
   RayProbePanel* probe_;
   QTimer* debounce_;
 
@@ -107,6 +130,9 @@ private:
   std::string referenceKey_;
   QString referenceLabel_;
   QString lastError_;
+  std::vector<AccuracyPoint> accuracyPoints_;
+  QImage accuracyPlot_;
+  QString accuracyLabel_;
   bool busy_ = false;
   bool cancelRequested_ = false;
 };

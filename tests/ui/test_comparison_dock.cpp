@@ -1,7 +1,9 @@
 // The comparison dock under Xvfb: identical sides compare as identical (PSNR infinite, SSIM 1,
 // a black heat map), a changed side does not; frame times are medians of N frames; the
 // reference renders and its cancel changes nothing; the ray probe lists our mapper's samples
-// with a non-decreasing accumulated alpha and says "not available" for VTK's mappers.
+// with a non-decreasing accumulated alpha and says "not available" for VTK's mappers; the
+// accuracy study of the scene plots error against time, and its cancel keeps the last plot.
+#include "AccuracyPlot.h"
 #include "ComparisonDock.h"
 #include "ComparisonImageWidget.h"
 #include "ComparisonView.h"
@@ -13,6 +15,10 @@
 #include <catch2/catch.hpp>
 
 #include <QAction>
+#include <QCheckBox>
+#include <QDialog>
+#include <QFile>
+#include <QPushButton>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -167,6 +173,56 @@ TEST_CASE("comparison dock: the reference renders, and its cancel changes nothin
   CHECK(dock->metrics().psnr == psnr);
   CHECK(dock->target() == ComparisonDock::Target::LeftVsReference);
   // The view renders again after the reference.
+  CHECK(stddevOfLuma(window.view()->grab(ScreenshotScope::LeftSide)) > 5.0);
+}
+
+TEST_CASE("comparison dock: error vs time of the current scene", "[ui][gl][comparison]") {
+  app();
+  MainWindow window(cpuWindowOptions());
+  REQUIRE(showAndLoad(window, {900, 600}, "generated:marschner-lobb:24"));
+  ComparisonDock* dock = window.comparisonDock();
+  showDock(window);
+  dock->findChild<QSpinBox*>("comparisonSupersample")->setValue(1);
+  dock->findChild<QSpinBox*>("comparisonFrames")->setValue(1);
+  dock->findChild<QCheckBox*>("comparisonAccuracyFull")->setChecked(false);
+  REQUIRE(dock->findChild<QPushButton*>("comparisonAccuracy") != nullptr);
+
+  // Cancelled at the first progress report: no plot.
+  auto cancel = QObject::connect(dock, &ComparisonDock::accuracyProgress, dock, [dock] { dock->cancelAccuracyStudy(); });
+  CHECK_FALSE(dock->runAccuracyStudy());
+  QObject::disconnect(cancel);
+  CHECK(dock->accuracyPoints().empty());
+  CHECK(dock->accuracyPlot().isNull());
+  CHECK(dock->accuracyPlotDialog() == nullptr);
+
+  QSignalSpy progress(dock, &ComparisonDock::accuracyProgress);
+  REQUIRE(dock->runAccuracyStudy());
+  CHECK(progress.count() > 2);
+  const std::vector<AccuracyPoint> points = dock->accuracyPoints();
+  REQUIRE(points.size() > 5);
+  CHECK(std::any_of(points.begin(), points.end(), [](const AccuracyPoint& p) { return p.pareto; }));
+  for (const AccuracyPoint& p : points) CHECK(std::isfinite(p.meanDeltaE));
+  CHECK(points.front().mode == "composite");
+  CHECK(dock->accuracyPlot().size() == QSize(kAccuracyPlotWidth, kAccuracyPlotHeight));
+  REQUIRE(dock->accuracyPlotDialog() != nullptr);
+  CHECK(dock->accuracyPlotDialog()->isVisible());
+  const QString csv = QString::fromUtf8(VOXLAB_TEST_OUTPUT) + "/dock-accuracy.csv";
+  REQUIRE(dock->saveAccuracyCsv(csv));
+  QFile f(csv);
+  REQUIRE(f.open(QIODevice::ReadOnly));
+  const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+  CHECK(lines.front().startsWith("dataset,mode,mapper"));
+  CHECK(lines.size() == static_cast<int>(points.size()) + 1);
+
+  // A second study cancelled midway keeps the first.
+  cancel = QObject::connect(dock, &ComparisonDock::accuracyProgress, dock, [dock](double fraction) {
+    if (fraction > 0.5) dock->cancelAccuracyStudy();
+  });
+  CHECK_FALSE(dock->runAccuracyStudy());
+  QObject::disconnect(cancel);
+  CHECK(dock->accuracyPoints().size() == points.size());
+  CHECK(dock->accuracyPlot().size() == QSize(kAccuracyPlotWidth, kAccuracyPlotHeight));
+  // The view renders again after the study.
   CHECK(stddevOfLuma(window.view()->grab(ScreenshotScope::LeftSide)) > 5.0);
 }
 
