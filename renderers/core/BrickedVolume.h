@@ -124,23 +124,10 @@ template <typename T> struct BrickedSampler {
       // 16-bit data: the four x-pairs of corners are four 32-bit loads; one shift pair splits
       // them into the x = 0 and x = 1 corners and the four x-lerps run as one vector lerp. The
       // same operations in the same order as below, so the same bits.
-      auto pair = [](const T* q) {
-        std::int32_t v;
-        std::memcpy(&v, q, sizeof v);
-        return v;
-      };
-      const __m128i w = _mm_set_epi32(pair(p + dz + dy), pair(p + dz), pair(p + dy), pair(p));
-      __m128i lo, hi; // lanes: (y, z) = (0,0), (1,0), (0,1), (1,1)
-      if constexpr (std::is_signed_v<T>) {
-        lo = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
-        hi = _mm_srai_epi32(w, 16);
-      } else {
-        lo = _mm_and_si128(w, _mm_set1_epi32(0xFFFF));
-        hi = _mm_srli_epi32(w, 16);
-      }
-      const __m128 a = _mm_cvtepi32_ps(lo), d = _mm_sub_ps(_mm_cvtepi32_ps(hi), a);
+      // lanes: (y, z) = (0,0), (1,0), (0,1), (1,1)
+      const __m128i w = _mm_set_epi32(pair32(p + dz + dy), pair32(p + dz), pair32(p + dy), pair32(p));
       alignas(16) float x[4];
-      _mm_store_ps(x, _mm_add_ps(a, _mm_mul_ps(_mm_set1_ps(fx), d)));
+      _mm_store_ps(x, xLerpPairs(w, _mm_set1_ps(fx)));
       const float c0 = x[0] + fy * (x[1] - x[0]), c1 = x[2] + fy * (x[3] - x[2]);
       return c0 + fz * (c1 - c0);
     }
@@ -149,6 +136,27 @@ template <typename T> struct BrickedSampler {
   }
 
 #if defined(__SSE2__)
+  // 16-bit data: two x-neighbouring voxels as one 32-bit load.
+  [[gnu::always_inline]] static inline std::int32_t pair32(const T* q) {
+    std::int32_t v;
+    std::memcpy(&v, q, sizeof v);
+    return v;
+  }
+  // Four packed x-pairs (x = 0 in the low half) split into their two corners, lerped at fx:
+  // a + fx (b - a) per lane, as the scalar path does.
+  [[gnu::always_inline]] static inline __m128 xLerpPairs(__m128i w, __m128 fx) {
+    __m128i lo, hi;
+    if constexpr (std::is_signed_v<T>) {
+      lo = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
+      hi = _mm_srai_epi32(w, 16);
+    } else {
+      lo = _mm_and_si128(w, _mm_set1_epi32(0xFFFF));
+      hi = _mm_srli_epi32(w, 16);
+    }
+    const __m128 a = _mm_cvtepi32_ps(lo), d = _mm_sub_ps(_mm_cvtepi32_ps(hi), a);
+    return _mm_add_ps(a, _mm_mul_ps(fx, d));
+  }
+
   // Four cells at once for the projections, lanes in structure-of-arrays form: Cells4 holds
   // what locate gives per lane, and locate4 / value4 give lane by lane the same bits as
   // locate(float, float, float) / value (the same operations in the same order).
@@ -176,32 +184,15 @@ template <typename T> struct BrickedSampler {
   [[gnu::always_inline]] inline __m128 value4(const Cells4& c) const {
     static_assert(sizeof(T) == 2, "value4 is for 16-bit data");
     constexpr int dy = BrickedVolume<T>::kEdge, dz = dy * dy;
-    auto pair = [](const T* q) __attribute__((always_inline)) {
-      std::int32_t v;
-      std::memcpy(&v, q, sizeof v);
-      return v;
-    };
     const T* p0 = b->cell(c.i[0], c.j[0], c.k[0]);
     const T* p1 = b->cell(c.i[1], c.j[1], c.k[1]);
     const T* p2 = b->cell(c.i[2], c.j[2], c.k[2]);
     const T* p3 = b->cell(c.i[3], c.j[3], c.k[3]);
     auto corner = [&](int off) __attribute__((always_inline)) { // lanes: the four cells
-      return _mm_set_epi32(pair(p3 + off), pair(p2 + off), pair(p1 + off), pair(p0 + off));
+      return _mm_set_epi32(pair32(p3 + off), pair32(p2 + off), pair32(p1 + off), pair32(p0 + off));
     };
-    auto xlerp = [&](__m128i w) __attribute__((always_inline)) {
-      __m128i lo, hi;
-      if constexpr (std::is_signed_v<T>) {
-        lo = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
-        hi = _mm_srai_epi32(w, 16);
-      } else {
-        lo = _mm_and_si128(w, _mm_set1_epi32(0xFFFF));
-        hi = _mm_srli_epi32(w, 16);
-      }
-      const __m128 a = _mm_cvtepi32_ps(lo), d = _mm_sub_ps(_mm_cvtepi32_ps(hi), a);
-      return _mm_add_ps(a, _mm_mul_ps(c.fx, d));
-    };
-    const __m128 x00 = xlerp(corner(0)), x10 = xlerp(corner(dy));
-    const __m128 x01 = xlerp(corner(dz)), x11 = xlerp(corner(dz + dy));
+    const __m128 x00 = xLerpPairs(corner(0), c.fx), x10 = xLerpPairs(corner(dy), c.fx);
+    const __m128 x01 = xLerpPairs(corner(dz), c.fx), x11 = xLerpPairs(corner(dz + dy), c.fx);
     const __m128 c0 = _mm_add_ps(x00, _mm_mul_ps(c.fy, _mm_sub_ps(x10, x00)));
     const __m128 c1 = _mm_add_ps(x01, _mm_mul_ps(c.fy, _mm_sub_ps(x11, x01)));
     return _mm_add_ps(c0, _mm_mul_ps(c.fz, _mm_sub_ps(c1, c0)));
