@@ -27,6 +27,19 @@ bool checkSize(int width, int height, std::string& error) {
   return true;
 }
 
+// What both renders need before anything is set up: a volume, a camera and a sane size.
+bool checkScene(const LoadedVolume& volume, vtkCamera* camera, int width, int height, std::string& error) {
+  if (!volume.image) {
+    error = "no volume is open";
+    return false;
+  }
+  if (!camera) {
+    error = "no camera to render with";
+    return false;
+  }
+  return checkSize(width, height, error);
+}
+
 // Still quality in every frame: the comparison is about the image the user gets when the view rests.
 Technique stillTechnique(Technique t) {
   t.interactiveAdjust = false;
@@ -52,15 +65,7 @@ RgbImage cropColumns(const RgbImage& image, int x0, int width) {
 
 SidesResult renderSides(const LoadedVolume& volume, const SidesRequest& request) {
   SidesResult result;
-  if (!volume.image) {
-    result.error = "no volume is open";
-    return result;
-  }
-  if (!request.camera) {
-    result.error = "no camera to render with";
-    return result;
-  }
-  if (!checkSize(request.width, request.height, result.error)) return result;
+  if (!checkScene(volume, request.camera, request.width, request.height, result.error)) return result;
   OffscreenRequest o;
   o.leftMapper = request.sides[0].mapper;
   o.rightMapper = request.sides[1].mapper;
@@ -90,15 +95,7 @@ SidesResult renderSides(const LoadedVolume& volume, const SidesRequest& request)
 
 ReferenceResult renderReference(const LoadedVolume& volume, const ReferenceRequest& request) {
   ReferenceResult result;
-  if (!volume.image) {
-    result.error = "no volume is open";
-    return result;
-  }
-  if (!request.camera) {
-    result.error = "no camera to render with";
-    return result;
-  }
-  if (!checkSize(request.width, request.height, result.error)) return result;
+  if (!checkScene(volume, request.camera, request.width, request.height, result.error)) return result;
   // Its own window rather than renderOffscreen: the progress callback may run the caller's event
   // loop (a progress dialog), which can make another GL context current; this window's context
   // is made current again before the mapper goes on to draw.

@@ -229,29 +229,17 @@ bool ComparisonDock::renderReferenceNow() {
   r.width = w;
   r.height = h;
   r.supersample = supersample_->value();
-  QProgressDialog progress(tr("Rendering the converged reference of the %1 side (%2×%3, %4 rays per pixel)…")
-                               .arg(side == Side::Left ? tr("left") : tr("right")).arg(w).arg(h)
-                               .arg(r.supersample * r.supersample),
-                           tr("Cancel"), 0, 1000, this);
-  progress.setObjectName("referenceProgress");
-  progress.setWindowModality(Qt::WindowModal);
-  progress.setMinimumDuration(0);
-  progress.setValue(0);
-  cancelRequested_ = false;
-  busy_ = true;
-  debounce_->stop();
-  // The view stays as it is meanwhile: its GL context must not interleave with the reference's.
-  view_->viewport()->setUpdatesEnabled(false);
+  ModalRun run(*this,
+               tr("Rendering the converged reference of the %1 side (%2×%3, %4 rays per pixel)…")
+                   .arg(side == Side::Left ? tr("left") : tr("right")).arg(w).arg(h)
+                   .arg(r.supersample * r.supersample),
+               "referenceProgress");
   r.progress = [&](double fraction) {
-    progress.setValue(static_cast<int>(fraction * 1000));
     emit referenceProgress(fraction);
-    QCoreApplication::processEvents();
-    return !progress.wasCanceled() && !cancelRequested_;
+    return run.report(fraction);
   };
   ReferenceResult result = voxlab::renderReference(document_->volume(), r);
-  view_->viewport()->setUpdatesEnabled(true);
-  busy_ = false;
-  progress.reset();
+  run.finish();
   if (result.cancelled) {
     referenceStatus_->setText(hasReference() ? tr("Cancelled; the previous reference (%1) stays.").arg(referenceLabel_)
                                              : tr("Cancelled; no reference yet."));
@@ -275,6 +263,34 @@ bool ComparisonDock::renderReferenceNow() {
     setTarget(side == Side::Left ? Target::LeftVsReference : Target::RightVsReference); // compares
   }
   return sides_.ok ? updateDifference() : compare();
+}
+
+ComparisonDock::ModalRun::ModalRun(ComparisonDock& dock, const QString& label, const char* objectName)
+    : dock_(dock), dialog_(std::make_unique<QProgressDialog>(label, tr("Cancel"), 0, 1000, &dock)) {
+  dialog_->setObjectName(objectName);
+  dialog_->setWindowModality(Qt::WindowModal);
+  dialog_->setMinimumDuration(0);
+  dialog_->setValue(0);
+  dock_.cancelRequested_ = false;
+  dock_.busy_ = true;
+  dock_.debounce_->stop();
+  dock_.view_->viewport()->setUpdatesEnabled(false);
+}
+
+ComparisonDock::ModalRun::~ModalRun() { finish(); }
+
+bool ComparisonDock::ModalRun::report(double fraction) {
+  dialog_->setValue(static_cast<int>(fraction * 1000));
+  QCoreApplication::processEvents();
+  return !dialog_->wasCanceled() && !dock_.cancelRequested_;
+}
+
+void ComparisonDock::ModalRun::finish() {
+  if (finished_) return;
+  finished_ = true;
+  dock_.view_->viewport()->setUpdatesEnabled(true);
+  dock_.busy_ = false;
+  dialog_->reset();
 }
 
 } // namespace voxlab

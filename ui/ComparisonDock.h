@@ -20,6 +20,7 @@ class QCheckBox;
 class QDialog;
 class QComboBox;
 class QDoubleSpinBox;
+class QProgressDialog;
 class QLabel;
 class QPushButton;
 class QSlider;
@@ -135,6 +136,26 @@ private:
   QString accuracyLabel_;
   bool busy_ = false;
   bool cancelRequested_ = false;
+
+  // A long computation on the UI thread (the reference, the accuracy study) behind a modal
+  // progress dialog: auto-compare held, the view's repaints paused (its GL context must not
+  // interleave with the computation's), Cancel and cancel*() honoured. finish() (or the
+  // destructor) restores the dock.
+  class ModalRun {
+  public:
+    ModalRun(ComparisonDock& dock, const QString& label, const char* objectName);
+    ~ModalRun();
+    ModalRun(const ModalRun&) = delete;
+    ModalRun& operator=(const ModalRun&) = delete;
+    bool report(double fraction); // shows progress, runs events; false once cancelled
+    QProgressDialog& dialog() { return *dialog_; }
+    void finish();
+
+  private:
+    ComparisonDock& dock_;
+    std::unique_ptr<QProgressDialog> dialog_;
+    bool finished_ = false;
+  };
 };
 
 } // namespace voxlab

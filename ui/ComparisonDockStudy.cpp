@@ -71,32 +71,20 @@ bool ComparisonDock::runAccuracyStudy() {
   o.refSupersample = supersample_->value();
   o.quick = !accuracyFull_->isChecked();
   o.isoValue = left.front.isoValue; // NaN: as the command chooses
-  QProgressDialog progress(tr("Accuracy study of this scene (%1, %2×%2, %3 variants)…")
-                               .arg(QString::fromStdString(mode)).arg(kStudySize)
-                               .arg(o.quick ? tr("quick") : tr("all")),
-                           tr("Cancel"), 0, 1000, this);
-  progress.setObjectName("accuracyProgress");
-  progress.setWindowModality(Qt::WindowModal);
-  progress.setMinimumDuration(0);
-  progress.setValue(0);
-  cancelRequested_ = false;
-  busy_ = true;
-  debounce_->stop();
-  // The view stays as it is meanwhile: its GL context must not interleave with the study's.
-  view_->viewport()->setUpdatesEnabled(false);
+  ModalRun run(*this,
+               tr("Accuracy study of this scene (%1, %2×%2, %3 variants)…")
+                   .arg(QString::fromStdString(mode)).arg(kStudySize)
+                   .arg(o.quick ? tr("quick") : tr("all")),
+               "accuracyProgress");
   const StudyProgress report = [&](double fraction, const std::string& what) {
-    progress.setValue(static_cast<int>(fraction * 1000));
-    progress.setLabelText(tr("Accuracy study of this scene: %1…").arg(QString::fromStdString(what)));
+    run.dialog().setLabelText(tr("Accuracy study of this scene: %1…").arg(QString::fromStdString(what)));
     emit accuracyProgress(fraction);
-    QCoreApplication::processEvents();
-    return !progress.wasCanceled() && !cancelRequested_;
+    return run.report(fraction);
   };
   std::string error;
   std::vector<AccuracyPoint> points = studyScene(document_->volume(), scene.property(Side::Left), scene.camera(), mode,
                                                  o, report, nullptr, error);
-  view_->viewport()->setUpdatesEnabled(true);
-  busy_ = false;
-  progress.reset();
+  run.finish();
   if (error == "cancelled") {
     accuracyStatus_->setText(accuracyPlot_.isNull() ? tr("Cancelled; no study yet.")
                                                     : tr("Cancelled; the previous study (%1) stays.").arg(accuracyLabel_));
