@@ -16,6 +16,7 @@ public:
   template <typename T> void build(const VolumeView<T>& v);
 
   bool empty() const { return lo_.empty(); }
+  std::size_t bytes() const { return (lo_.size() + hi_.size() + fineLo_.size() + fineHi_.size()) * sizeof(float); }
   int bx() const { return bx_; }
   int by() const { return by_; }
   int bz() const { return bz_; }

@@ -53,6 +53,7 @@ public:
             }
   }
   bool empty() const { return data_.empty(); }
+  std::size_t bytes() const { return data_.size() * sizeof(T); }
   // First corner of the cell whose lowest voxel is (i, j, k).
   // Indices are never negative here (the samplers clamp), so shifts and masks do the division.
   [[gnu::always_inline]] inline const T* cell(int i, int j, int k) const {

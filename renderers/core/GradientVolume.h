@@ -28,6 +28,7 @@ public:
   GradientFilter filter() const { return filter_; }
 
   bool empty() const { return b_.empty(); }
+  std::size_t bytes() const { return b_.size() * sizeof(float); }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   int nz() const { return nz_; }

@@ -18,6 +18,7 @@ struct RayCaster::Bound {
   virtual const void* sampler(Interpolation i) const = 0;
   virtual SegmentFn segment(RenderMode mode, Interpolation i, bool shade) const = 0;
   virtual float valueAt(Interpolation i, Vec3 p) const = 0; // for the probe only
+  virtual std::size_t brickedBytes() const = 0;
   virtual bool reference(const RenderParams& p, const FrameGeometry& g, float levoyMax, int x0, int y0, int x1,
                          int y1, const ReferenceOptions& o, std::uint8_t* image, int stride) const = 0;
   int dims[3] = {0, 0, 0};
@@ -51,6 +52,7 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
     if (bricked.empty()) bricked.build(view);
     linear.b = &bricked;
   }
+  std::size_t brickedBytes() const override { return bricked.bytes(); }
   float valueAt(Interpolation i, Vec3 p) const override {
     switch (i) {
     case Interpolation::Nearest: return nearest(p.x, p.y, p.z);
@@ -300,7 +302,16 @@ bool RayCaster::renderReferenceTile(const ReferenceOptions& options, int x0, int
   return bound_->reference(params_, geometry_, levoyMax, x0, y0, x1, y1, options, image, stride);
 }
 
-void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride) const {
+std::size_t RayCaster::derivedBytes() const {
+  std::size_t n = bound_ ? bound_->brickedBytes() : 0;
+  if (gradientsValid_) n += gradients_.bytes();
+  if (bricksValid_) n += bricks_.bytes();
+  for (const SideContext* c : {&front_, &back_}) n += c->visible.size() + c->fineVisible.size();
+  return n;
+}
+
+void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride,
+                           RenderStats* stats) const {
   for (int y = y0; y < y1; ++y) {
     std::uint8_t* row = image + (static_cast<std::size_t>(y) * stride) * 4;
     for (int x = x0; x < x1; ++x) {
@@ -308,6 +319,10 @@ void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, 
       Ray ray = pixelRay(geometry_, x, y, bound_ ? bound_->dims : frame_.dims, limit);
       if (params_.jitter) ray.sampleOffset = jitterOf(x + geometry_.originX, y + geometry_.originY);
       const Rgba c = castRay(ray);
+      if (stats && ray.hit()) {
+        ++stats->rays;
+        stats->samplesStepped += static_cast<std::uint64_t>((ray.tFar - ray.tNear) / params_.step) + 1;
+      }
       std::uint8_t* p = row + static_cast<std::size_t>(x) * 4;
       p[0] = toByte(c.r);
       p[1] = toByte(c.g);

@@ -13,6 +13,7 @@
 #include "core/RenderParams.h"
 #include "core/ReferenceRender.h"
 #include "core/RenderPlan.h"
+#include "core/RenderStats.h"
 #include "core/Volume.h"
 
 namespace voxlab::core {
@@ -36,7 +37,13 @@ public:
 
   // Pixels [x0, x1) x [y0, y1) relative to the geometry's origin, written as premultiplied
   // RGBA8 at image[(y * stride + x) * 4].
-  void renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride) const;
+  // `stats`, when given, is added to (one per thread: no locking here).
+  void renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride,
+                  RenderStats* stats = nullptr) const;
+
+  // Bytes of what the caster derived from the volume (bricked copy, gradients, block tables),
+  // as now allocated.
+  std::size_t derivedBytes() const;
 
   // The converged reference image of the prepared frame (see ReferenceRender.h), same pixel
   // layout as renderTile(); runs on its own threads. Returns false when cancelled.

@@ -15,6 +15,7 @@
 #include <vtkRayCastImageDisplayHelper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 #include <vtkTimerLog.h>
 #include <vtkVolume.h>
@@ -278,11 +279,13 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   const int tilesX = (iw + kTile - 1) / kTile, tilesY = (ih + kTile - 1) / kTile;
   const core::RayCaster& caster = *this->Caster;
   unsigned char* image = this->Image.data();
+  vtkSMPThreadLocal<core::RenderStats> stats;
   auto castTiles = [&] {
     vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, [&](vtkIdType b, vtkIdType e) {
+      core::RenderStats& local = stats.Local();
       for (vtkIdType t = b; t < e; ++t) {
         const int tx = static_cast<int>(t % tilesX) * kTile, ty = static_cast<int>(t / tilesX) * kTile;
-        caster.renderTile(tx, ty, std::min(iw, tx + kTile), std::min(ih, ty + kTile), image, iw);
+        caster.renderTile(tx, ty, std::min(iw, tx + kTile), std::min(ih, ty + kTile), image, iw, &local);
       }
     });
   };
@@ -300,6 +303,8 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     castTiles();
   }
 
+  this->LastStats = {};
+  for (const core::RenderStats& s : stats) this->LastStats += s;
   int memory[2] = {iw, ih}, viewport[2] = {vw, vh}, inUse[2] = {iw, ih}, imageOrigin[2] = {x0, y0};
   const float depth = allInFront ? static_cast<float>(std::clamp(nearestDepth, 0.0, 1.0)) : -1.0f;
   this->Display->RenderTexture(vol, ren, memory, viewport, inUse, imageOrigin, depth, image);

@@ -37,6 +37,10 @@ public:
   // The plan of the last frame ("MIP, no shading, so no gradients").
   std::string GetPlanDescription() const { return PlanDescription; }
   double GetLastRenderMs() const { return LastRenderMs; }
+  // What the last frame did (samples stepped, skipped, interpolated, contributing; rays ended
+  // early), summed over the threads, and the bytes our caster derived from the volume.
+  const core::RenderStats& GetLastStats() const { return LastStats; }
+  std::size_t GetDerivedBytes() const { return Caster ? Caster->derivedBytes() : 0; }
   bool GetLastFrameInteractive() const { return LastInteractive; }
   // The ray probe for display pixel (x, y) of the last frame's renderer (VTK's convention:
   // origin bottom-left of the window): see core::RayCaster::probe. Empty before a frame, or
@@ -75,6 +79,7 @@ private:
   vtkMTimeType ConvertedTime = 0;
   std::string PlanDescription;
   double LastRenderMs = 0.0;
+  core::RenderStats LastStats;
   bool LastInteractive = false;
 };
 
