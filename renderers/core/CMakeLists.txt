@@ -9,6 +9,7 @@ add_library(voxlab_core STATIC
   RayCaster.cpp
   ReferenceRender.cpp
   RenderPlan.cpp
+  SamplerCeiling.cpp
   TransferTable.cpp)
 target_include_directories(voxlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(Threads REQUIRED)
