@@ -36,6 +36,12 @@ public:
            static_cast<unsigned>(ci) / f;
   }
   std::size_t fineCount() const { return fineLo_.size(); }
+  const float* minima() const { return lo_.data(); }
+  const float* maxima() const { return hi_.data(); }
+  const float* fineMinima() const { return fineLo_.data(); }
+  const float* fineMaxima() const { return fineHi_.data(); }
+  int fineX() const { return fx_; }
+  int fineY() const { return fy_; }
   float fineMinimum(std::size_t b) const { return fineLo_[b]; }
   float fineMaximum(std::size_t b) const { return fineHi_[b]; }
 

@@ -23,6 +23,7 @@ public:
   static constexpr int kCells = 8;  // cells per brick edge (the shifts in cell() assume 8)
   static constexpr int kEdge = 9;   // stored voxels per brick edge (cells + apron)
   static constexpr std::int64_t kVoxels = kEdge * kEdge * kEdge;
+  static constexpr std::size_t kPad = 4;
 
   void build(const VolumeView<T>& v) {
     nx_ = v.nx;
@@ -39,7 +40,8 @@ public:
     }
     strideY_ = bx_;
     strideZ_ = static_cast<std::int64_t>(bx_) * by_;
-    data_.resize(static_cast<std::size_t>(bx_) * by_ * bz_ * kVoxels);
+    // Four spare elements: the SIMD kernels read corner pairs as 4-byte gathers.
+    data_.assign(static_cast<std::size_t>(bx_) * by_ * bz_ * kVoxels + kPad, T{});
     T* out = data_.data();
     for (int bk = 0; bk < bz_; ++bk)
       for (int bj = 0; bj < by_; ++bj)
@@ -68,6 +70,10 @@ public:
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   int nz() const { return nz_; }
+  const T* data() const { return data_.data(); }
+  std::int64_t strideY() const { return strideY_; } // in bricks
+  std::int64_t strideZ() const { return strideZ_; }
+  std::size_t elements() const { return data_.empty() ? 0 : data_.size() - kPad; }
 
 private:
   alignas(16) float hi4_[4] = {0, 0, 0, 0};

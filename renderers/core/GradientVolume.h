@@ -29,6 +29,7 @@ public:
 
   bool empty() const { return b_.empty(); }
   std::size_t bytes() const { return b_.size() * sizeof(float); }
+  const float* data() const { return b_.data(); } // bricked as BrickedVolume, (x, y, z, 0) per voxel
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   int nz() const { return nz_; }

@@ -60,6 +60,8 @@ struct SideContext {
   std::vector<float> levoyStepAlpha; // opacity-per-unit -> opacity-per-step, 0..1 in kLevoyLut
   HeadlightShader shader;            // set up only when the side shades
   static constexpr int kLevoyLut = 1024;
+  // stepTable as planes for the SIMD kernels (one gather per channel).
+  std::vector<float> planeR, planeG, planeB, planeA;
 };
 
 using SegmentFn = void (*)(const void* sampler, const FrameContext&, const SideContext&,

@@ -1,29 +1,15 @@
 #include "core/RayCaster.h"
+#include "core/RayCasterBound.h"
 
 #include "core/ReferenceRender.h"
+#include "core/kernels/Packet.h"
 
 #include <algorithm>
+#include <limits>
 #include <cstring>
 #include <cmath>
 
 namespace voxlab::core {
-
-// The bound volume and its two samplers, type-erased behind a small interface so that only
-// set-up (never a sample) goes through a virtual call.
-struct RayCaster::Bound {
-  virtual ~Bound() = default;
-  virtual void buildGradients(GradientVolume& g, GradientFilter filter) const = 0;
-  virtual void buildBricks(BrickGrid& b) const = 0;
-  virtual void buildBricked() = 0; // the bricked copy trilinear sampling reads
-  virtual const void* sampler(Interpolation i) const = 0;
-  virtual SegmentFn segment(RenderMode mode, Interpolation i, bool shade) const = 0;
-  virtual float valueAt(Interpolation i, Vec3 p) const = 0; // for the probe only
-  virtual std::size_t brickedBytes() const = 0;
-  virtual bool reference(const RenderParams& p, const FrameGeometry& g, float levoyMax, int x0, int y0, int x1,
-                         int y1, const ReferenceOptions& o, std::uint8_t* image, int stride) const = 0;
-  int dims[3] = {0, 0, 0};
-  double spacing[3] = {1, 1, 1};
-};
 
 namespace {
 
@@ -37,6 +23,13 @@ template <class S> SegmentFn segmentFor(RenderMode mode, bool shade) {
   case RenderMode::Levoy: return shade ? &levoySegment<S, true> : &levoySegment<S, false>;
   }
   return nullptr;
+}
+
+template <typename T> constexpr ScalarKind kindOf() {
+  if constexpr (std::is_same_v<T, std::uint8_t>) return ScalarKind::UInt8;
+  else if constexpr (std::is_same_v<T, std::int16_t>) return ScalarKind::Int16;
+  else if constexpr (std::is_same_v<T, std::uint16_t>) return ScalarKind::UInt16;
+  else return ScalarKind::Float32;
 }
 
 template <typename T> struct TypedBound final : RayCaster::Bound {
@@ -53,6 +46,21 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
     linear.b = &bricked;
   }
   std::size_t brickedBytes() const override { return bricked.bytes(); }
+  bool layout(kernels::VolumeLayout& out) const override {
+    // Offsets are 32-bit: bricks * 729 elements (times 4 for the gradients' floats).
+    if (bricked.empty() || bricked.elements() * 4 >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+      return false;
+    }
+    out.data = bricked.data();
+    out.kind = kindOf<T>();
+    out.strideY = static_cast<std::int32_t>(bricked.strideY());
+    out.strideZ = static_cast<std::int32_t>(bricked.strideZ());
+    for (int a = 0; a < 3; ++a) {
+      out.hi[a] = bricked.hi4()[a];
+      out.last[a] = bricked.lastCell4()[a];
+    }
+    return true;
+  }
   float valueAt(Interpolation i, Vec3 p) const override {
     switch (i) {
     case Interpolation::Nearest: return nearest(p.x, p.y, p.z);
@@ -101,25 +109,9 @@ std::unique_ptr<RayCaster::Bound> bind(const void* data, const int dims[3], cons
   return b;
 }
 
-// A fixed offset in [0, 1) per viewport pixel (an integer hash), so jittered images do not
-// depend on tiles or threads and do not flicker between identical frames.
-float jitterOf(int x, int y) {
-  std::uint32_t h = static_cast<std::uint32_t>(x) * 0x9E3779B1u ^ static_cast<std::uint32_t>(y) * 0x85EBCA77u;
-  h ^= h >> 15;
-  h *= 0x2C1B3C6Du;
-  h ^= h >> 12;
-  h *= 0x297A2D39u;
-  h ^= h >> 15;
-  return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
-}
-
-std::uint8_t toByte(float v) {
-  const float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; // NaN -> 0
-  return static_cast<std::uint8_t>(c * 255.0f + 0.5f);
-}
 } // namespace
 
-RayCaster::RayCaster() = default;
+RayCaster::RayCaster() : kernelFrame_(std::make_unique<kernels::KernelFrame>()) {}
 RayCaster::~RayCaster() = default;
 
 void RayCaster::setVolume(ScalarKind kind, const void* data, const int dims[3],
@@ -159,6 +151,11 @@ void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePla
   // step (the accuracy study's "naive" knob).
   ctx.stepTable = params_.opacityCorrection ? p.transfer.correctedForStep(params_.step, params_.unitDistance)
                                             : p.transfer;
+  const std::vector<Rgba>& entries = ctx.stepTable.entries();
+  for (auto* plane : {&ctx.planeR, &ctx.planeG, &ctx.planeB, &ctx.planeA}) plane->resize(entries.size());
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    ctx.planeR[i] = entries[i].r, ctx.planeG[i] = entries[i].g, ctx.planeB[i] = entries[i].b, ctx.planeA[i] = entries[i].a;
+  }
   ctx.maxGradient = 0.0f;
   if (gradientsValid_ && p.mode == RenderMode::Levoy) {
     // Levoy's triangle is scaled by the largest gradient the frame can see, which depends on
@@ -202,6 +199,9 @@ void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePla
   for (std::size_t b = 0; b < bricks_.fineCount(); ++b) {
     ctx.fineVisible[b] = canSee(bricks_.fineMinimum(b), bricks_.fineMaximum(b)) ? 1 : 0;
   }
+  // Three spare bytes: the SIMD kernels read a flag as a 4-byte gather.
+  ctx.visible.resize(ctx.visible.size() + 3, 0);
+  ctx.fineVisible.resize(ctx.fineVisible.size() + 3, 0);
 }
 
 void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometry) {
@@ -248,6 +248,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
     prepareSide(back_, params_.back, plan_.back);
     backFn_ = bound_->segment(params_.back.mode, params_.interpolation, plan_.back.shading);
   }
+  packets_ = preparePackets();
 }
 
 Ray RayCaster::pixel(int px, int py) const {
@@ -312,12 +313,16 @@ std::size_t RayCaster::derivedBytes() const {
 
 void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride,
                            RenderStats* stats) const {
+  if (packets_) {
+    renderTilePackets(x0, y0, x1, y1, image, stride, stats);
+    return;
+  }
   for (int y = y0; y < y1; ++y) {
     std::uint8_t* row = image + (static_cast<std::size_t>(y) * stride) * 4;
     for (int x = x0; x < x1; ++x) {
       const double limit = depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
       Ray ray = pixelRay(geometry_, x, y, bound_ ? bound_->dims : frame_.dims, limit);
-      if (params_.jitter) ray.sampleOffset = jitterOf(x + geometry_.originX, y + geometry_.originY);
+      if (params_.jitter) ray.sampleOffset = pixelJitter(x + geometry_.originX, y + geometry_.originY);
       const Rgba c = castRay(ray);
       if (stats && ray.hit()) {
         ++stats->rays;

@@ -18,6 +18,11 @@
 
 namespace voxlab::core {
 
+namespace kernels {
+struct KernelFrame;
+struct RayPacket;
+} // namespace kernels
+
 class RayCaster {
 public:
   RayCaster();
@@ -74,6 +79,10 @@ public:
   std::vector<ProbeSample> probe(const Ray& ray, std::size_t maxSamples = 100000) const;
   Ray pixel(int px, int py) const;
 
+  // Whether the prepared frame runs on the SIMD packet kernels (core/kernels), one ray per
+  // vector lane, or on the scalar integrators (Integrators.h).
+  bool usesPackets() const { return packets_; }
+
   // How often the gradient volume was built: lets tests check the cache.
   int gradientBuilds() const { return gradientBuilds_; }
 
@@ -82,6 +91,9 @@ public:
 private:
   SegmentFn select(const SidePlan& plan) const;
   void prepareSide(SideContext& ctx, const SideParams& params, const SidePlan& plan);
+  bool preparePackets();
+  void renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride, RenderStats* stats) const;
+  Rgba finishLane(const Ray& ray, kernels::RayPacket& packet, int lane, RenderStats* stats) const;
 
   std::unique_ptr<Bound> bound_;
   ScalarKind kind_ = ScalarKind::UInt8;
@@ -100,6 +112,8 @@ private:
   Mat3 levoyMaxMatrix_;
   float levoyMax_ = 0.0f;
   bool levoyMaxValid_ = false;
+  std::unique_ptr<kernels::KernelFrame> kernelFrame_;
+  bool packets_ = false;
   const float* depthLimits_ = nullptr;
   int depthStride_ = 0;
 };

@@ -76,6 +76,9 @@ struct RenderParams {
   GradientFilter gradientFilter = GradientFilter::Central;
   bool opacityCorrection = true;
   bool jitter = false;
+  // Run the SIMD packet kernels where they apply (trilinear, no cutting plane); off: the
+  // scalar integrators, which the tests keep as the oracle.
+  bool simdKernels = true;
 };
 
 } // namespace voxlab::core

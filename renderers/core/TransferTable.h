@@ -39,6 +39,10 @@ public:
   bool anyOpacity(float vlo, float vhi) const;
 
   bool empty() const { return entries_.empty(); }
+  // lookup()'s arithmetic, for the SIMD kernels: index = clamp((v - lo) * scale, 0, last) + 0.5.
+  float lookupLo() const { return loF_; }
+  float lookupScale() const { return scale_; }
+  float lookupLast() const { return last_; }
   double lo() const { return lo_; }
   double hi() const { return hi_; }
   std::size_t size() const { return entries_.size(); }

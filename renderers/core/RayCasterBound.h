@@ -1,0 +1,48 @@
+#pragma once
+// Private to the ray caster's .cpp files: the bound volume behind a small interface.
+#include <cstddef>
+#include <cstdint>
+
+#include "core/RayCaster.h"
+#include "core/kernels/Packet.h"
+
+namespace voxlab::core {
+
+// The bound volume and its two samplers, type-erased behind a small interface so that only
+// set-up (never a sample) goes through a virtual call.
+struct RayCaster::Bound {
+  virtual ~Bound() = default;
+  virtual void buildGradients(GradientVolume& g, GradientFilter filter) const = 0;
+  virtual void buildBricks(BrickGrid& b) const = 0;
+  virtual void buildBricked() = 0; // the bricked copy trilinear sampling reads
+  virtual const void* sampler(Interpolation i) const = 0;
+  virtual SegmentFn segment(RenderMode mode, Interpolation i, bool shade) const = 0;
+  virtual float valueAt(Interpolation i, Vec3 p) const = 0; // the probe and packet tails
+  virtual std::size_t brickedBytes() const = 0;
+  // The bricked copy as the SIMD kernels read it; false when it is not built or too large for
+  // their 32-bit offsets.
+  virtual bool layout(kernels::VolumeLayout& out) const = 0;
+  virtual bool reference(const RenderParams& p, const FrameGeometry& g, float levoyMax, int x0, int y0, int x1,
+                         int y1, const ReferenceOptions& o, std::uint8_t* image, int stride) const = 0;
+  int dims[3] = {0, 0, 0};
+  double spacing[3] = {1, 1, 1};
+};
+
+// A fixed offset in [0, 1) per viewport pixel (an integer hash), so jittered images do not
+// depend on tiles, threads or packets and do not flicker between identical frames.
+inline float pixelJitter(int x, int y) {
+  std::uint32_t h = static_cast<std::uint32_t>(x) * 0x9E3779B1u ^ static_cast<std::uint32_t>(y) * 0x85EBCA77u;
+  h ^= h >> 15;
+  h *= 0x2C1B3C6Du;
+  h ^= h >> 12;
+  h *= 0x297A2D39u;
+  h ^= h >> 15;
+  return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
+}
+
+inline std::uint8_t toByte(float v) {
+  const float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; // NaN -> 0
+  return static_cast<std::uint8_t>(c * 255.0f + 0.5f);
+}
+
+} // namespace voxlab::core

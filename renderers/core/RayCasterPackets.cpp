@@ -1,0 +1,179 @@
+// The ray caster's packet path: rays of a tile in packets of one ray per SIMD lane (4 x N/4
+// pixels), handed to the kernels of core/kernels, with what the kernels leave to scalar code
+// done here per lane: the ray's set-up, its shorter last interval or end point (through the
+// same integrators as the scalar path), the iso hit's refinement and shading, and the pixel.
+#include <algorithm>
+#include <cmath>
+
+#include "core/RayCaster.h"
+#include "core/RayCasterBound.h"
+#include "core/kernels/Packet.h"
+
+namespace voxlab::core {
+
+namespace {
+bool packetMode(RenderMode m) {
+  return m == RenderMode::Composite || m == RenderMode::Levoy || m == RenderMode::Mip || m == RenderMode::MinIp ||
+         m == RenderMode::Isosurface;
+}
+
+bool isProjection(RenderMode m) { return m == RenderMode::Mip || m == RenderMode::MinIp; }
+} // namespace
+
+bool RayCaster::preparePackets() {
+  const SideParams& side = params_.front;
+  if (!params_.simdKernels || plan_.cutPlane || params_.interpolation != Interpolation::Trilinear ||
+      !packetMode(side.mode)) {
+    return false;
+  }
+  kernels::KernelFrame& k = *kernelFrame_;
+  k = kernels::KernelFrame{};
+  if (!bound_->layout(k.volume)) return false;
+  const bool needsGradients = plan_.front.gradients;
+  if (needsGradients && !gradientsValid_) return false;
+  k.gradients.data = needsGradients ? gradients_.data() : nullptr;
+  if (front_.skip) {
+    k.blocks.coarseX = bricks_.bx();
+    k.blocks.coarseY = bricks_.by();
+    k.blocks.fineX = bricks_.fineX();
+    k.blocks.fineY = bricks_.fineY();
+    if (isProjection(side.mode)) {
+      const bool max = side.mode == RenderMode::Mip;
+      k.blocks.coarseBound = max ? bricks_.maxima() : bricks_.minima();
+      k.blocks.fineBound = max ? bricks_.fineMaxima() : bricks_.fineMinima();
+    } else {
+      k.blocks.coarseVisible = front_.visible.data();
+      k.blocks.fineVisible = front_.fineVisible.data();
+    }
+  }
+  const TransferTable& t = front_.stepTable;
+  k.transfer = {front_.planeR.data(), front_.planeG.data(), front_.planeB.data(), front_.planeA.data(),
+                t.lookupLo(), t.lookupScale(), t.lookupLast()};
+  k.shade = plan_.front.shading;
+  for (int i = 0; i < 9; ++i) k.shading.normalFromIndex[i] = frame_.normalFromIndexF[i];
+  for (int a = 0; a < 3; ++a) k.shading.toLight[a] = frame_.toLight[a];
+  if (k.shade) {
+    const Lighting& l = front_.shader.lighting;
+    k.shading.ambient = l.ambient;
+    k.shading.diffuse = l.diffuse;
+    k.shading.specular = l.specular;
+    k.shading.highlight = front_.shader.table;
+    k.shading.highlightSize = HeadlightShader::kTable;
+    k.shading.flat2 = static_cast<float>(kFlatGradient * kFlatGradient);
+  }
+  if (side.mode == RenderMode::Levoy) {
+    const LevoyParams& lp = side.levoy;
+    k.levoy = {lp.baseIntensity, lp.radius, lp.color.a, front_.maxGradient, lp.color.r, lp.color.g, lp.color.b,
+               front_.levoyStepAlpha.data(), SideContext::kLevoyLut};
+  }
+  k.isoValue = side.iso.value;
+  k.earlyTerminationAlpha = params_.earlyTerminationAlpha;
+  return true;
+}
+
+void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride,
+                                  RenderStats* stats) const {
+  const int lanes = kernels::lanes();
+  const int pw = std::min(lanes, 4), ph = std::max(1, lanes / pw);
+  const RenderMode mode = params_.front.mode;
+  const double dt = params_.step;
+  kernels::RayPacket packet;
+  Ray rays[kernels::kMaxLanes];
+  for (int by = y0; by < y1; by += ph) {
+    for (int bx = x0; bx < x1; bx += pw) {
+      packet = kernels::RayPacket{};
+      for (int l = 0; l < lanes; ++l) {
+        const int x = bx + l % pw, y = by + l / pw;
+        Ray& ray = rays[l];
+        ray = Ray{};
+        packet.extreme[l] = mode == RenderMode::MinIp ? INFINITY : -INFINITY;
+        if (x >= x1 || y >= y1) continue;
+        const double limit = depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
+        ray = pixelRay(geometry_, x, y, bound_->dims, limit);
+        if (params_.jitter) ray.sampleOffset = pixelJitter(x + geometry_.originX, y + geometry_.originY);
+        if (!ray.hit()) continue;
+        // Sample k < steps at o + k d: compositing on the midpoint grid, the projections and
+        // iso at t0 + k dt (their last sample, at t1, stays with the scalar code).
+        Vec3 o;
+        long long steps;
+        if (mode == RenderMode::Composite || mode == RenderMode::Levoy) {
+          const detail::MidpointGrid grid(ray.tNear, ray.tFar, dt, ray.sampleOffset);
+          o = ray.at(grid.at(0));
+          steps = grid.n;
+        } else {
+          o = ray.at(ray.tNear);
+          steps = detail::stepsIn(ray.tNear, ray.tFar, dt) + 1;
+        }
+        const Vec3 d = ray.direction * dt;
+        packet.ox[l] = static_cast<float>(o.x), packet.oy[l] = static_cast<float>(o.y), packet.oz[l] = static_cast<float>(o.z);
+        packet.dx[l] = static_cast<float>(d.x), packet.dy[l] = static_cast<float>(d.y), packet.dz[l] = static_cast<float>(d.z);
+        packet.steps[l] = static_cast<std::int32_t>(std::min<long long>(steps, 1 << 30));
+      }
+      switch (mode) {
+      case RenderMode::Composite: kernels::compositePacket(*kernelFrame_, packet); break;
+      case RenderMode::Levoy: kernels::levoyPacket(*kernelFrame_, packet); break;
+      case RenderMode::Mip: kernels::projectionPacket(*kernelFrame_, packet, true); break;
+      case RenderMode::MinIp: kernels::projectionPacket(*kernelFrame_, packet, false); break;
+      default: kernels::isoPacket(*kernelFrame_, packet); break;
+      }
+      for (int l = 0; l < lanes; ++l) {
+        const int x = bx + l % pw, y = by + l / pw;
+        if (x >= x1 || y >= y1) continue;
+        const Rgba c = rays[l].hit() ? finishLane(rays[l], packet, l, stats) : Rgba{};
+        std::uint8_t* p = image + (static_cast<std::size_t>(y) * stride + x) * 4;
+        p[0] = toByte(c.r);
+        p[1] = toByte(c.g);
+        p[2] = toByte(c.b);
+        p[3] = toByte(c.a);
+      }
+      if (stats) {
+        stats->samplesSkipped += packet.stats.samplesSkipped;
+        stats->samplesInterpolated += packet.stats.samplesInterpolated;
+        stats->samplesContributing += packet.stats.samplesContributing;
+        stats->raysEndedEarly += packet.stats.raysEndedEarly;
+      }
+    }
+  }
+}
+
+Rgba RayCaster::finishLane(const Ray& ray, kernels::RayPacket& p, int l, RenderStats* stats) const {
+  const RenderMode mode = params_.front.mode;
+  const double dt = params_.step, t0 = ray.tNear, t1 = ray.tFar;
+  const void* s = bound_->sampler(params_.interpolation);
+  const double tLast = t0 + static_cast<double>(p.steps[l]) * dt; // where the kernel's samples end
+  const bool rest = t1 - tLast > 1e-9 * dt;
+  Accum acc;
+  if (stats) {
+    ++stats->rays;
+    stats->samplesStepped += static_cast<std::uint64_t>(p.steps[l]) + (rest ? 1 : 0);
+  }
+  if (mode == RenderMode::Composite || mode == RenderMode::Levoy) {
+    acc = {p.r[l], p.g[l], p.b[l], p.a[l]};
+    // The shorter last interval, if any, through the scalar integrator (it samples only that).
+    if (acc.a < params_.earlyTerminationAlpha && rest) frontFn_(s, frame_, front_, ray, tLast, t1, acc);
+    return {acc.r, acc.g, acc.b, acc.a};
+  }
+  if (mode == RenderMode::Isosurface) {
+    // From the sample before the crossing (or the last interval when none was found), the
+    // scalar search refines the hit and shades it.
+    const double from = p.hit[l] >= 0 ? t0 + static_cast<double>(p.before[l]) * dt : tLast - dt;
+    if (p.hit[l] >= 0 || p.steps[l] > 0) frontFn_(s, frame_, front_, ray, std::max(t0, from), t1, acc);
+    return {acc.r, acc.g, acc.b, acc.a};
+  }
+  const bool max = mode == RenderMode::Mip;
+  float best = p.extreme[l];
+  bool found = p.found[l] != 0;
+  if (t1 - (t0 + static_cast<double>(p.steps[l] - 1) * dt) > 1e-9 * dt) { // the sample at t1
+    const float v = bound_->valueAt(params_.interpolation, ray.at(t1));
+    if (max ? v > best : v < best) {
+      best = v;
+      found = true;
+    }
+  }
+  if (!found) return {};
+  const Rgba& e = params_.front.transfer.lookup(best);
+  acc.under(e.r * e.a, e.g * e.a, e.b * e.a, e.a);
+  return {acc.r, acc.g, acc.b, acc.a};
+}
+
+} // namespace voxlab::core

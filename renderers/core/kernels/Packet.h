@@ -1,0 +1,109 @@
+#pragma once
+// What the SIMD kernels read and write, as plain data: the bricked volume and its block tables,
+// one side's tables (transfer function, shading), and a packet of rays, one ray per vector
+// lane (a 4 x N/4 block of pixels, so neighbouring lanes read neighbouring voxels). The ray
+// caster fills these once per frame and per packet; the kernels (one file per mode, compiled
+// for every SIMD target and picked at run time) never see a RayCaster, a Ray or a virtual call.
+// Private to renderers/core.
+#include <cstdint>
+
+#include "core/RenderStats.h"
+#include "core/Volume.h"
+
+namespace voxlab::core::kernels {
+
+constexpr int kMaxLanes = 16; // AVX-512 with float lanes; AVX2 uses 8, SSE4 and the fallback 4
+
+// The ray caster's bricked copy (BrickedVolume): 8^3-cell bricks stored as 9^3 voxels.
+struct VolumeLayout {
+  const void* data = nullptr; // BrickedVolume's voxels, padded so 4-byte gathers stay inside
+  ScalarKind kind = ScalarKind::UInt8;
+  std::int32_t strideY = 0, strideZ = 0; // in bricks
+  float hi[3] = {0, 0, 0};               // largest position per axis (n - 1)
+  std::int32_t last[3] = {0, 0, 0};      // last cell per axis
+};
+
+// Per-frame, per-side block tables for empty-space skipping (BrickGrid's two levels). Visibility
+// bytes are padded by three so a 4-byte gather of the last one stays inside.
+struct BlockTables {
+  const std::uint8_t* coarseVisible = nullptr; // per 8^3-cell brick; null: no skipping
+  const std::uint8_t* fineVisible = nullptr;   // per 4^3-cell block
+  const float* coarseBound = nullptr; // projections: the brick's maximum (MIP) or minimum (MinIP)
+  const float* fineBound = nullptr;
+  std::int32_t coarseX = 1, coarseY = 1; // bricks per row / per slice row count
+  std::int32_t fineX = 1, fineY = 1;
+};
+
+// Bricked gradients as GradientVolume stores them: four floats per voxel, same bricks.
+struct GradientLayout {
+  const float* data = nullptr;
+};
+
+struct TransferLanes { // a TransferTable split into planes, so a lane gathers one float each
+  const float* r = nullptr;
+  const float* g = nullptr;
+  const float* b = nullptr;
+  const float* a = nullptr;
+  float lo = 0, scale = 0, last = 0;
+};
+
+struct ShadingParams {
+  float normalFromIndex[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  float toLight[3] = {0, 0, 1};
+  float ambient = 0.1f, diffuse = 0.7f, specular = 0.2f;
+  const float* highlight = nullptr; // HeadlightShader's table, kHighlight + 1 entries
+  std::int32_t highlightSize = 0;
+  float flat2 = 0; // squared magnitude below which a sample is lit as facing the light
+};
+
+struct LevoyLanes {
+  float base = 0, radius = 0, apexAlpha = 0, maxGradient = 0;
+  float r = 1, g = 1, b = 1;
+  const float* stepAlpha = nullptr; // per-unit opacity (0..1 in lutSize entries) -> per step
+  std::int32_t lutSize = 0;
+};
+
+struct KernelFrame {
+  VolumeLayout volume;
+  GradientLayout gradients;
+  BlockTables blocks;
+  TransferLanes transfer;
+  ShadingParams shading;
+  LevoyLanes levoy;
+  float isoValue = 0;
+  float earlyTerminationAlpha = 0.99f;
+  bool shade = false;
+};
+
+// One ray per lane. Sample k of lane l sits at o[l] + k d[l] (index space); samples
+// k < steps[l] belong to the kernel, anything after them (a shorter last interval, the
+// segment's end point) stays with the scalar code.
+struct alignas(64) RayPacket {
+  float ox[kMaxLanes], oy[kMaxLanes], oz[kMaxLanes];
+  float dx[kMaxLanes], dy[kMaxLanes], dz[kMaxLanes];
+  std::int32_t steps[kMaxLanes];
+  // Compositing: premultiplied colour and opacity accumulated so far (in and out).
+  float r[kMaxLanes], g[kMaxLanes], b[kMaxLanes], a[kMaxLanes];
+  // Projections: the running extreme (in and out) and whether any sample set it.
+  float extreme[kMaxLanes];
+  std::int32_t found[kMaxLanes];
+  // Iso: the first sample at or past the crossing (-1: none) and the sample before it.
+  std::int32_t hit[kMaxLanes], before[kMaxLanes];
+  RenderStats stats;
+};
+
+// The kernels, dispatched to the best SIMD target the CPU has. Each handles all four scalar
+// kinds with trilinear sampling of the bricked copy.
+int lanes(); // rays per packet on the chosen target
+void compositePacket(const KernelFrame& frame, RayPacket& packet);
+void levoyPacket(const KernelFrame& frame, RayPacket& packet);
+void projectionPacket(const KernelFrame& frame, RayPacket& packet, bool maximum);
+void isoPacket(const KernelFrame& frame, RayPacket& packet);
+
+// The target the kernels run on ("AVX3", "AVX2", "SSE4", "EMU128"), and for tests: every
+// target this binary has that the CPU supports, and forcing one of them (0: back to the best).
+const char* targetName();
+std::int64_t compiledTargets();
+void forceTarget(std::int64_t target);
+
+} // namespace voxlab::core::kernels

@@ -1,0 +1,242 @@
+// Per-target building blocks of the packet kernels (Highway's per-target include pattern: this
+// header is compiled once for each SIMD target of the file that includes it). One ray per lane:
+// locate the cell of each lane's sample, read the block tables, reconstruct the value and the
+// gradient trilinearly from the bricked copies, shade, composite. Each step uses the same
+// operations in the same order as the scalar samplers (BrickedSampler, GradientVolume,
+// HeadlightShader), so a lane computes the same bits as the scalar code for the same position.
+#if defined(VOXLAB_CORE_KERNELS_SAMPLING_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef VOXLAB_CORE_KERNELS_SAMPLING_INL_H_
+#undef VOXLAB_CORE_KERNELS_SAMPLING_INL_H_
+#else
+#define VOXLAB_CORE_KERNELS_SAMPLING_INL_H_
+#endif
+
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include "core/kernels/Packet.h"
+#include "hwy/highway.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace voxlab::core::kernels::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using DF = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<DF>;
+using DU = hn::RebindToUnsigned<DF>;
+using VF = hn::Vec<DF>;
+using VI = hn::Vec<DI>;
+using MF = hn::Mask<DF>;
+
+// BrickedVolume's geometry: 8^3 cells per brick stored as 9^3 voxels.
+constexpr int kBrickShift = 3, kEdge = 9, kBrickVoxels = kEdge * kEdge * kEdge;
+
+struct Cells {
+  VI i, j, k;
+  VF fx, fy, fz;
+};
+
+// A packet's rays as vectors, and the position of its sample k.
+struct Rays {
+  VF ox, oy, oz, dx, dy, dz;
+  VI steps;
+  VF px, py, pz; // the current sample's position (set by at())
+  HWY_INLINE void load(DF df, DI di, const RayPacket& p) {
+    ox = hn::Load(df, p.ox), oy = hn::Load(df, p.oy), oz = hn::Load(df, p.oz);
+    dx = hn::Load(df, p.dx), dy = hn::Load(df, p.dy), dz = hn::Load(df, p.dz);
+    steps = hn::Load(di, p.steps);
+  }
+  HWY_INLINE void at(VF kf) { // o + k d, as the scalar march computes it
+    px = hn::Add(ox, hn::Mul(kf, dx));
+    py = hn::Add(oy, hn::Mul(kf, dy));
+    pz = hn::Add(oz, hn::Mul(kf, dz));
+  }
+};
+
+HWY_INLINE void locateAxis(DF df, DI di, VF p, float hi, std::int32_t last, VI& i, VF& f) {
+  p = hn::Min(hn::Max(p, hn::Zero(df)), hn::Set(df, hi)); // clamp to [0, n-1], NaN to 0
+  i = hn::Min(hn::ConvertTo(di, p), hn::Set(di, last));  // truncate; the last cell for n-1
+  f = hn::Sub(p, hn::ConvertTo(df, i));
+}
+
+HWY_INLINE Cells locate(DF df, DI di, const VolumeLayout& v, const Rays& r) {
+  Cells c;
+  locateAxis(df, di, r.px, v.hi[0], v.last[0], c.i, c.fx);
+  locateAxis(df, di, r.py, v.hi[1], v.last[1], c.j, c.fy);
+  locateAxis(df, di, r.pz, v.hi[2], v.last[2], c.k, c.fz);
+  return c;
+}
+
+// Element offset of each lane's cell corner (0, 0, 0) in the bricked copy.
+HWY_INLINE VI cellOffset(DI di, const VolumeLayout& v, const Cells& c) {
+  const VI seven = hn::Set(di, 7), edge = hn::Set(di, kEdge);
+  const VI brick = hn::Add(hn::Add(hn::Mul(hn::ShiftRight<kBrickShift>(c.k), hn::Set(di, v.strideZ)),
+                                   hn::Mul(hn::ShiftRight<kBrickShift>(c.j), hn::Set(di, v.strideY))),
+                           hn::ShiftRight<kBrickShift>(c.i));
+  const VI local = hn::Add(hn::Mul(hn::Add(hn::Mul(hn::And(c.k, seven), edge), hn::And(c.j, seven)), edge),
+                           hn::And(c.i, seven));
+  return hn::Add(hn::Mul(brick, hn::Set(di, kBrickVoxels)), local);
+}
+
+// Index of each lane's block in a level of `shift`-cell blocks with `nx` x `ny` blocks a slice.
+template <int Shift> HWY_INLINE VI blockIndex(DI di, const Cells& c, std::int32_t nx, std::int32_t ny) {
+  const VI row = hn::Add(hn::Mul(hn::ShiftRight<Shift>(c.k), hn::Set(di, ny)), hn::ShiftRight<Shift>(c.j));
+  return hn::Add(hn::Mul(row, hn::Set(di, nx)), hn::ShiftRight<Shift>(c.i));
+}
+
+// One byte per lane from a table padded by three bytes.
+HWY_INLINE MF gatherFlag(DF df, DI di, const std::uint8_t* table, VI index) {
+  const VI w = hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(table), index);
+  return hn::RebindMask(df, hn::Ne(hn::And(w, hn::Set(di, 0xFF)), hn::Zero(di)));
+}
+
+HWY_INLINE VF lerp(VF a, VF b, VF t) { return hn::Add(a, hn::Mul(t, hn::Sub(b, a))); }
+
+// The trilinear value at each lane's cell, for 16-bit, 8-bit and float voxels.
+template <typename T> HWY_INLINE VF trilinear(DF df, DI di, const void* data, VI offset, const Cells& c) {
+  if constexpr (std::is_same_v<T, float>) {
+    const float* p = static_cast<const float*>(data);
+    auto at = [&](int o) HWY_ATTR { return hn::GatherIndex(df, p, hn::Add(offset, hn::Set(di, o))); };
+    constexpr int dy = kEdge, dz = kEdge * kEdge;
+    const VF c00 = lerp(at(0), at(1), c.fx), c10 = lerp(at(dy), at(dy + 1), c.fx);
+    const VF c01 = lerp(at(dz), at(dz + 1), c.fx), c11 = lerp(at(dz + dy), at(dz + dy + 1), c.fx);
+    return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
+  } else {
+    // The x-neighbouring corners of a row as one 4-byte gather, split into its two voxels.
+    const auto* base = static_cast<const std::int32_t*>(data);
+    const VI bytes = sizeof(T) == 2 ? hn::ShiftLeft<1>(offset) : offset;
+    auto pairLerp = [&](int elements) HWY_ATTR {
+      const VI w = hn::GatherOffset(di, base, hn::Add(bytes, hn::Set(di, elements * static_cast<int>(sizeof(T)))));
+      VI lo, hi;
+      if constexpr (std::is_same_v<T, std::int16_t>) {
+        lo = hn::ShiftRight<16>(hn::ShiftLeft<16>(w));
+        hi = hn::ShiftRight<16>(w);
+      } else if constexpr (std::is_same_v<T, std::uint16_t>) {
+        lo = hn::And(w, hn::Set(di, 0xFFFF));
+        hi = hn::BitCast(di, hn::ShiftRight<16>(hn::BitCast(DU(), w)));
+      } else {
+        lo = hn::And(w, hn::Set(di, 0xFF));
+        hi = hn::And(hn::ShiftRight<8>(w), hn::Set(di, 0xFF));
+      }
+      const VF a = hn::ConvertTo(df, lo);
+      return hn::Add(a, hn::Mul(c.fx, hn::Sub(hn::ConvertTo(df, hi), a)));
+    };
+    constexpr int dy = kEdge, dz = kEdge * kEdge;
+    const VF x00 = pairLerp(0), x10 = pairLerp(dy), x01 = pairLerp(dz), x11 = pairLerp(dz + dy);
+    return lerp(lerp(x00, x10, c.fy), lerp(x01, x11, c.fy), c.fz);
+  }
+}
+
+// The interpolated index-space gradient (GradientVolume's bricks: four floats per voxel).
+HWY_INLINE void gradient(DF df, DI di, const float* g, VI offset, const Cells& c, VF& gx, VF& gy, VF& gz) {
+  const VI base = hn::ShiftLeft<2>(offset);
+  constexpr int dy = kEdge * 4, dz = kEdge * kEdge * 4;
+  auto component = [&](int a) HWY_ATTR {
+    auto at = [&](int o) HWY_ATTR { return hn::GatherIndex(df, g, hn::Add(base, hn::Set(di, o + a))); };
+    const VF c00 = lerp(at(0), at(4), c.fx), c10 = lerp(at(dy), at(dy + 4), c.fx);
+    const VF c01 = lerp(at(dz), at(dz + 4), c.fx), c11 = lerp(at(dz + dy), at(dz + dy + 4), c.fx);
+    return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
+  };
+  gx = component(0);
+  gy = component(1);
+  gz = component(2);
+}
+
+// World-space normal from an index-space gradient (FrameContext::normalFromIndexF).
+HWY_INLINE void toWorld(DF df, const float* m, VF gx, VF gy, VF gz, VF& nx, VF& ny, VF& nz) {
+  auto row = [&](int r) HWY_ATTR {
+    return hn::Add(hn::Add(hn::Mul(hn::Set(df, m[3 * r]), gx), hn::Mul(hn::Set(df, m[3 * r + 1]), gy)),
+                   hn::Mul(hn::Set(df, m[3 * r + 2]), gz));
+  };
+  nx = row(0);
+  ny = row(1);
+  nz = row(2);
+}
+
+HWY_INLINE VF squaredLength(VF x, VF y, VF z) { return hn::Add(hn::Add(hn::Mul(x, x), hn::Mul(y, y)), hn::Mul(z, z)); }
+
+// HeadlightShader::shade on every lane: two-sided Blinn-Phong with the light at the eye.
+HWY_INLINE void shade(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz, VF& r, VF& g, VF& b) {
+  const VF len2 = squaredLength(nx, ny, nz);
+  const VF ndote = hn::Add(hn::Add(hn::Mul(nx, hn::Set(df, s.toLight[0])), hn::Mul(ny, hn::Set(df, s.toLight[1]))),
+                           hn::Mul(nz, hn::Set(df, s.toLight[2])));
+  const VF one = hn::Set(df, 1.0f);
+  const VF ndotl = hn::Min(hn::Div(hn::Abs(ndote), hn::Sqrt(len2)), one);
+  // The highlight's power, linear between table entries.
+  const float size = static_cast<float>(s.highlightSize);
+  const VF x = hn::Mul(ndotl, hn::Set(df, size));
+  VI i = hn::ConvertTo(di, x);
+  const auto top = hn::Gt(i, hn::Set(di, s.highlightSize - 1));
+  i = hn::IfThenElse(top, hn::Zero(di), hn::Max(i, hn::Zero(di)));
+  const VF t0 = hn::GatherIndex(df, s.highlight, i), t1 = hn::GatherIndex(df, s.highlight, hn::Add(i, hn::Set(di, 1)));
+  VF highlight = hn::Add(t0, hn::Mul(hn::Sub(x, hn::ConvertTo(df, i)), hn::Sub(t1, t0)));
+  highlight = hn::IfThenElse(hn::RebindMask(df, top), hn::Set(df, s.highlight[s.highlightSize]), highlight);
+  const auto lit = hn::Gt(len2, hn::Set(df, s.flat2));
+  const VF diffuse = hn::IfThenElse(lit, ndotl, one);
+  const VF spec = hn::IfThenElseZero(lit, hn::Mul(hn::Set(df, s.specular), highlight));
+  const VF f = hn::Add(hn::Set(df, s.ambient), hn::Mul(hn::Set(df, s.diffuse), diffuse));
+  r = hn::Min(one, hn::Add(hn::Mul(r, f), spec));
+  g = hn::Min(one, hn::Add(hn::Mul(g, f), spec));
+  b = hn::Min(one, hn::Add(hn::Mul(b, f), spec));
+}
+
+// TransferTable::lookup's entry index on every lane.
+HWY_INLINE VI transferIndex(DF df, DI di, const TransferLanes& t, VF v) {
+  VF x = hn::Mul(hn::Sub(v, hn::Set(df, t.lo)), hn::Set(df, t.scale));
+  x = hn::Min(hn::Max(x, hn::Zero(df)), hn::Set(df, t.last));
+  return hn::ConvertTo(di, hn::Add(x, hn::Set(df, 0.5f)));
+}
+
+// Steps from each lane's sample to the face of its coarse brick (8 cells) along the ray.
+struct BrickExit {
+  VF invDx, invDy, invDz; // 1 / step per axis; 0 where the ray does not move on it
+  hn::Mask<DF> posX, posY, posZ, moveX, moveY, moveZ;
+  HWY_INLINE void init(DF df, const Rays& r) {
+    const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+    moveX = hn::Ne(r.dx, zero), moveY = hn::Ne(r.dy, zero), moveZ = hn::Ne(r.dz, zero);
+    posX = hn::Gt(r.dx, zero), posY = hn::Gt(r.dy, zero), posZ = hn::Gt(r.dz, zero);
+    invDx = hn::IfThenElseZero(moveX, hn::Div(one, hn::IfThenElse(moveX, r.dx, one)));
+    invDy = hn::IfThenElseZero(moveY, hn::Div(one, hn::IfThenElse(moveY, r.dy, one)));
+    invDz = hn::IfThenElseZero(moveZ, hn::Div(one, hn::IfThenElse(moveZ, r.dz, one)));
+  }
+  HWY_INLINE VF steps(DF df, DI di, const Rays& r, const Cells& c) const {
+    const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
+    auto axis = [&](VI cell, VF p, hn::Mask<DF> pos, hn::Mask<DF> move, VF inv) HWY_ATTR {
+      const VI brick = hn::ShiftRight<kBrickShift>(cell);
+      const VI face = hn::ShiftLeft<kBrickShift>(hn::Add(brick, hn::IfThenElseZero(hn::RebindMask(di, pos), hn::Set(di, 1))));
+      const VF t = hn::Mul(hn::Sub(hn::ConvertTo(df, face), p), inv);
+      return hn::IfThenElse(move, hn::Max(t, hn::Zero(df)), inf);
+    };
+    return hn::Min(hn::Min(axis(c.i, r.px, posX, moveX, invDx), axis(c.j, r.py, posY, moveY, invDy)),
+                   axis(c.k, r.pz, posZ, moveZ, invDz));
+  }
+};
+
+// How far all lanes may jump: every active lane stays within its brick for the samples it
+// skips (at least one step), and how many samples of active lanes that skips.
+HWY_INLINE std::int32_t jumpSteps(DF df, DI di, const BrickExit& exit, const Rays& r, const Cells& c, MF active,
+                                  std::int32_t k, std::uint64_t& skipped) {
+  const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
+  const VF s = hn::IfThenElse(active, exit.steps(df, di, r, c), inf);
+  const float m = hn::GetLane(hn::MinOfLanes(df, s));
+  const std::int32_t jump = m >= 1.0f ? (m < 1e6f ? static_cast<std::int32_t>(m) : 1000000) : 1;
+  if (jump > 1) { // samples k+1 .. k+jump-1 of the active lanes that still have them
+    const VI left = hn::Sub(hn::Sub(r.steps, hn::Set(di, k)), hn::Set(di, 1));
+    const VI n = hn::IfThenElseZero(hn::RebindMask(di, active), hn::Min(left, hn::Set(di, jump - 1)));
+    skipped += static_cast<std::uint64_t>(hn::GetLane(hn::SumOfLanes(di, n)));
+  }
+  return jump;
+}
+
+HWY_INLINE std::uint64_t count(DF df, MF m) { return static_cast<std::uint64_t>(hn::CountTrue(df, m)); }
+
+HWY_INLINE VI maxSteps(DI di, const Rays& r, std::int32_t& out) {
+  out = hn::GetLane(hn::MaxOfLanes(di, r.steps));
+  return r.steps;
+}
+
+} // namespace voxlab::core::kernels::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif // include guard

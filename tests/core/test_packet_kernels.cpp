@@ -1,0 +1,183 @@
+// The SIMD packet kernels (core/kernels) against the scalar integrators they replace, which stay
+// as the oracle: every packet mode on every scalar type at 45 dB or more, every SIMD target this
+// machine supports within one LSB of each other, tiles and threads bit-identical, and the frame
+// statistics consistent with the render plan.
+#include <catch2/catch.hpp>
+
+#include "core/ImageMetrics.h"
+#include "core/kernels/Packet.h"
+#include "core_test_helpers.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <thread>
+
+using namespace voxlab::core;
+using namespace voxlab::core::testing;
+
+namespace {
+
+constexpr int kW = 56, kH = 48;
+
+struct Case {
+  const char* name;
+  RenderMode mode;
+  bool shade;
+};
+const Case kCases[] = {{"composite", RenderMode::Composite, false}, {"shaded composite", RenderMode::Composite, true},
+                       {"mip", RenderMode::Mip, false},             {"minip", RenderMode::MinIp, false},
+                       {"shaded iso", RenderMode::Isosurface, true}, {"shaded levoy", RenderMode::Levoy, true},
+                       {"levoy", RenderMode::Levoy, false}};
+
+// The blobs volume (values about 0..1) mapped to [lo, lo + scale * 1] in type T.
+template <typename T> Grid<T> blobsAs(double lo, double scale) {
+  const Grid<float>& b = blobs();
+  Grid<T> g(b.dims[0], b.dims[1], b.dims[2]);
+  for (std::size_t i = 0; i < g.data.size(); ++i) g.data[i] = static_cast<T>(lo + scale * b.data[i]);
+  return g;
+}
+
+RenderParams paramsFor(const Case& c, double lo, double scale) {
+  RenderParams p;
+  p.front.mode = c.mode;
+  p.front.lighting.shade = c.shade;
+  // Compositing sees only values above 0.35 (so there is empty space to skip); the projections
+  // colour every extreme.
+  const bool projection = c.mode == RenderMode::Mip || c.mode == RenderMode::MinIp;
+  p.front.transfer = makeTable(lo - 0.1 * scale, lo + 1.1 * scale, 512, [&](double v) {
+    const double u = (v - lo) / scale;
+    const double a = projection ? 0.3 + 0.5 * std::clamp(u, 0.0, 1.0) : (u > 0.35 ? std::min(1.0, 0.5 * u) : 0.0);
+    return Rgba{static_cast<float>(std::clamp(u, 0.0, 1.0)), 0.6f, static_cast<float>(std::clamp(1.0 - u, 0.0, 1.0)),
+                static_cast<float>(a)};
+  });
+  p.front.iso.value = static_cast<float>(lo + 0.5 * scale);
+  p.front.levoy.baseIntensity = static_cast<float>(lo + 0.6 * scale);
+  p.front.levoy.radius = static_cast<float>(0.3 * scale);
+  p.front.levoy.color = {0.9f, 0.8f, 0.6f, 0.8f};
+  p.step = 0.37;
+  return p;
+}
+
+template <typename T>
+std::vector<std::uint8_t> render(const Grid<T>& g, RenderParams p, bool simd, bool* usedPackets = nullptr,
+                                 RenderStats* stats = nullptr) {
+  RayCaster rc;
+  bind(rc, g);
+  p.simdKernels = simd;
+  rc.prepare(p, rotatedView(g.dims, kW, kH));
+  if (usedPackets) *usedPackets = rc.usesPackets();
+  std::vector<std::uint8_t> img(static_cast<std::size_t>(kW) * kH * 4, 0);
+  rc.renderTile(0, 0, kW, kH, img.data(), kW, stats);
+  return img;
+}
+
+ImageDifference difference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  return compareImages(a.data(), b.data(), static_cast<std::size_t>(kW) * kH, 4, 4);
+}
+
+int maxChannelDifference(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  return difference(a, b).maxAbsError;
+}
+
+template <typename T> void checkAgainstScalar(double lo, double scale) {
+  const Grid<T> g = blobsAs<T>(lo, scale);
+  for (const Case& c : kCases) {
+    INFO(c.name);
+    const RenderParams p = paramsFor(c, lo, scale);
+    bool packets = false, scalarPackets = true;
+    const auto simd = render(g, p, true, &packets);
+    const auto scalar = render(g, p, false, &scalarPackets);
+    REQUIRE(packets);
+    REQUIRE_FALSE(scalarPackets);
+    REQUIRE(coveredPixels(scalar) > 200); // a real image, not an empty one
+    const ImageDifference d = difference(simd, scalar);
+    INFO("PSNR " << d.psnr << " dB, max channel difference " << d.maxAbsError);
+    CHECK(d.psnr >= 45.0);
+  }
+}
+
+} // namespace
+
+TEST_CASE("packet kernels match the scalar integrators on every scalar type", "[core][packets]") {
+  INFO("SIMD target " << kernels::targetName() << ", " << kernels::lanes() << " lanes");
+  SECTION("int16") { checkAgainstScalar<std::int16_t>(-1000.0, 3000.0); }
+  SECTION("uint16") { checkAgainstScalar<std::uint16_t>(100.0, 50000.0); }
+  SECTION("uint8") { checkAgainstScalar<std::uint8_t>(10.0, 200.0); }
+  SECTION("float") { checkAgainstScalar<float>(0.0, 1.0); }
+}
+
+TEST_CASE("every SIMD target the CPU supports renders within one LSB of the others", "[core][packets]") {
+  const Grid<std::int16_t> g = blobsAs<std::int16_t>(-1000.0, 3000.0);
+  const std::int64_t targets = kernels::compiledTargets();
+  int tried = 0;
+  for (const Case& c : kCases) {
+    const RenderParams p = paramsFor(c, -1000.0, 3000.0);
+    kernels::forceTarget(0);
+    const auto best = render(g, p, true);
+    for (std::int64_t rest = targets; rest != 0; rest &= rest - 1) {
+      const std::int64_t target = rest & -rest;
+      kernels::forceTarget(target);
+      INFO(c.name << " on " << kernels::targetName());
+      CHECK(maxChannelDifference(render(g, p, true), best) <= 1);
+      ++tried;
+    }
+  }
+  kernels::forceTarget(0);
+  CHECK(tried >= 2 * static_cast<int>(std::size(kCases))); // at least the fallback and one SIMD target
+}
+
+TEST_CASE("packet images do not depend on tiles or threads", "[core][packets]") {
+  const Grid<std::int16_t> g = blobsAs<std::int16_t>(-1000.0, 3000.0);
+  for (const Case& c : kCases) {
+    INFO(c.name);
+    RayCaster rc;
+    bind(rc, g);
+    rc.prepare(paramsFor(c, -1000.0, 3000.0), rotatedView(g.dims, kW, kH));
+    REQUIRE(rc.usesPackets());
+    std::vector<std::uint8_t> whole(static_cast<std::size_t>(kW) * kH * 4), tiled(whole.size());
+    rc.renderTile(0, 0, kW, kH, whole.data(), kW);
+    // Odd tile edges, so packets straddle them, in two threads.
+    std::thread a([&] { rc.renderTile(0, 0, 23, kH, tiled.data(), kW); });
+    std::thread b([&] { rc.renderTile(23, 0, kW, 17, tiled.data(), kW); rc.renderTile(23, 17, kW, kH, tiled.data(), kW); });
+    a.join();
+    b.join();
+    CHECK(whole == tiled);
+  }
+}
+
+TEST_CASE("frame statistics follow the render plan", "[core][packets]") {
+  const Grid<std::int16_t> g = blobsAs<std::int16_t>(-1000.0, 3000.0);
+  for (const Case& c : kCases) {
+    INFO(c.name);
+    RenderParams p = paramsFor(c, -1000.0, 3000.0);
+    RenderStats skipping, plain, scalar;
+    const auto a = render(g, p, true, nullptr, &skipping);
+    render(g, p, false, nullptr, &scalar);
+    p.skipEmptySpace = false;
+    const auto b = render(g, p, true, nullptr, &plain);
+    const RenderPlan plan = makePlan(p);
+    CHECK(skipping.rays == scalar.rays); // every ray that hits the volume, counted once
+    CHECK(skipping.rays > static_cast<std::uint64_t>(kW * kH / 2));
+    CHECK(skipping.samplesStepped == plain.samplesStepped);
+    CHECK(skipping.samplesInterpolated + skipping.samplesSkipped <= skipping.samplesStepped);
+    CHECK(skipping.samplesContributing <= skipping.samplesInterpolated);
+    CHECK(skipping.samplesContributing > 0);
+    // Skipping changes what is interpolated, never the image.
+    CHECK(skipping.samplesSkipped > 0);
+    CHECK(plain.samplesSkipped == 0);
+    CHECK(skipping.samplesInterpolated < plain.samplesInterpolated);
+    CHECK(maxChannelDifference(a, b) <= 1);
+    // Early termination happens exactly where the plan says it may.
+    if (!plan.front.earlyTermination) CHECK(plain.raysEndedEarly == 0);
+  }
+  // An opaque transfer function ends every compositing ray at its first sample, except the
+  // few corner rays too short for a full step.
+  RenderParams p = paramsFor(kCases[0], -1000.0, 3000.0);
+  p.front.transfer = constantTable(Rgba{1, 1, 1, 1}, -1000.0, 2000.0);
+  RenderStats s;
+  render(g, p, true, nullptr, &s);
+  CHECK(s.raysEndedEarly > 0);
+  CHECK(s.raysEndedEarly >= s.rays * 98 / 100);
+  CHECK(s.samplesInterpolated == s.raysEndedEarly);
+}
