@@ -1,8 +1,8 @@
 #pragma once
-// A copy of the volume in 8^3-cell bricks stored with a one-voxel apron (9^3 voxels each), so
-// the eight corners of any trilinear cell sit in one brick a few cache lines apart, whatever the
-// view direction. Marching along z in the linear layout touches a new page per sample; here a
-// ray stays inside 729 voxels for up to 8 cells. Costs (9/8)^3 = 1.42 times the memory.
+// A copy of the volume in 16^3-cell bricks stored with a one-voxel apron (17^3 voxels each), so
+// the eight corners of any trilinear cell sit in one brick, whatever the view direction.
+// Marching along z in the linear layout touches a new page per sample; here a ray stays inside
+// 4913 voxels for up to 16 cells. Costs (17/16)^3 = 1.20 times the memory (8^3 bricks cost 1.42).
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -20,8 +20,9 @@ namespace voxlab::core {
 
 template <typename T> class BrickedVolume {
 public:
-  static constexpr int kCells = 8;  // cells per brick edge (the shifts in cell() assume 8)
-  static constexpr int kEdge = 9;   // stored voxels per brick edge (cells + apron)
+  static constexpr int kShift = 4;  // log2 of the cells per brick edge
+  static constexpr int kCells = 1 << kShift;
+  static constexpr int kEdge = kCells + 1; // stored voxels per brick edge (cells + apron)
   static constexpr std::int64_t kVoxels = kEdge * kEdge * kEdge;
   static constexpr std::size_t kPad = 4;
 
@@ -60,9 +61,10 @@ public:
   // Indices are never negative here (the samplers clamp), so shifts and masks do the division.
   [[gnu::always_inline]] inline const T* cell(int i, int j, int k) const {
     const auto ui = static_cast<unsigned>(i), uj = static_cast<unsigned>(j), uk = static_cast<unsigned>(k);
-    const std::int64_t brick = static_cast<std::int64_t>(uk >> 3) * strideZ_ +
-                               static_cast<std::int64_t>(uj >> 3) * strideY_ + (ui >> 3);
-    return data_.data() + brick * kVoxels + ((uk & 7u) * kEdge + (uj & 7u)) * kEdge + (ui & 7u);
+    constexpr unsigned mask = kCells - 1;
+    const std::int64_t brick = static_cast<std::int64_t>(uk >> kShift) * strideZ_ +
+                               static_cast<std::int64_t>(uj >> kShift) * strideY_ + (ui >> kShift);
+    return data_.data() + brick * kVoxels + ((uk & mask) * kEdge + (uj & mask)) * kEdge + (ui & mask);
   }
   // Per axis (x, y, z, unused): the largest position and the last cell, for the vector locate.
   const float* hi4() const { return hi4_; }

@@ -1,16 +1,20 @@
 #pragma once
-// Per-voxel gradients by central differences (Levoy 1988), one-sided at the borders, stored in
-// index units (value change per voxel step) so one volume serves any spacing and prop matrix:
-// the frame turns them into world-space normals with its normal matrix. Built only when the
-// render plan asks for it and cached by the ray caster.
-#include <cstdint>
+// Per-voxel gradients by central differences (Levoy 1988), one-sided at the borders, or the 3D
+// Sobel operator, in index units (value change per voxel step) so one volume serves any spacing
+// and prop matrix: the frame turns them into world-space normals with its normal matrix. Built
+// only when the render plan asks for it and cached by the ray caster.
+//
+// Stored packed, four bytes per voxel in BrickedVolume's bricks (so a cell's corners are one
+// gather each): the gradient's direction as three signed bytes (x 127) and its magnitude as a
+// byte m with |g| = (m / 255)^2 * max|g| (the square root spends the byte's resolution on small
+// gradients, where Levoy's weighting and the flat-region test look). Direction error: at most
+// 0.45 degrees per voxel, measured in the tests; VTK's fixed-point mapper spends three bytes.
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
+#include "core/BrickedVolume.h"
 #include "core/Math.h"
 #include "core/RenderParams.h"
 #include "core/Sampler.h"
@@ -24,33 +28,50 @@ struct Gradient {
 
 class GradientVolume {
 public:
+  static constexpr int kShift = BrickedVolume<std::uint8_t>::kShift; // the same bricks
+  static constexpr int kCells = 1 << kShift, kEdge = kCells + 1;
+  static constexpr std::int64_t kVoxels = kEdge * kEdge * kEdge; // per brick
+
   template <typename T> void build(const VolumeView<T>& v, GradientFilter filter = GradientFilter::Central);
+  // The estimator itself at voxel (x, y, z), before packing: what build() stores, to within
+  // the packing's error.
+  template <typename T> static Gradient estimate(const VolumeView<T>& v, GradientFilter filter, int x, int y, int z);
   GradientFilter filter() const { return filter_; }
 
   bool empty() const { return b_.empty(); }
-  std::size_t bytes() const { return b_.size() * sizeof(float); }
-  const float* data() const { return b_.data(); } // bricked as BrickedVolume, (x, y, z, 0) per voxel
+  std::size_t bytes() const { return b_.size() * sizeof(std::uint32_t); }
+  const std::uint32_t* data() const { return b_.data(); } // bricked as BrickedVolume
+  // Decoding: component = signed byte * (m * m * decodeScale()).
+  float decodeScale() const { return decodeScale_; }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   int nz() const { return nz_; }
+
+  static std::uint32_t encode(float x, float y, float z, float maxMagnitude);
+  static Gradient decode(std::uint32_t w, float scale) {
+    const float m = static_cast<float>(w >> 24), s = m * m * scale;
+    return {static_cast<float>(static_cast<std::int8_t>(w & 0xFF)) * s,
+            static_cast<float>(static_cast<std::int8_t>((w >> 8) & 0xFF)) * s,
+            static_cast<float>(static_cast<std::int8_t>((w >> 16) & 0xFF)) * s};
+  }
+
   Gradient at(int x, int y, int z) const {
     auto local = [](int i, int bricks, int& b) { // the brick holding voxel i, and i within it
-      b = std::min(static_cast<int>(static_cast<unsigned>(i) >> 3), bricks - 1);
+      b = std::min(static_cast<int>(static_cast<unsigned>(i) >> kShift), bricks - 1);
       return i - b * kCells;
     };
     int bi, bj, bk;
     const int lx = local(x, bx_, bi), ly = local(y, by_, bj), lz = local(z, bz_, bk);
-    const float* p = voxel(bi, bj, bk, lx, ly, lz);
-    return {p[0], p[1], p[2]};
+    return decode(*voxel(bi, bj, bk, lx, ly, lz), decodeScale_);
   }
-  // Largest world-space gradient magnitude (index gradient divided by spacing); 0 for a
-  // constant volume.
+  // Largest world-space gradient magnitude (index gradient divided by spacing) before packing;
+  // 0 for a constant volume.
   float maxWorldMagnitude() const { return maxMagnitude_; }
-  // Largest magnitude of normalFromIndex * g over all voxels: the maximum under a camera or
-  // prop transform that also scales or shears (one pass over the volume).
+  // Largest magnitude of normalFromIndex * g over all (packed) voxels: the maximum under a
+  // camera or prop transform that also scales or shears (one pass over the volume).
   float maxMagnitude(const Mat3& normalFromIndex) const;
 
-  // Trilinear interpolation of the stored gradients at an index-space position.
+  // Trilinear interpolation of the decoded gradients at an index-space position.
   [[gnu::always_inline]] inline Gradient sampleLinear(double x, double y, double z) const {
     Cell c;
     cellOf(x, nx_, c.i, c.fx);
@@ -58,48 +79,37 @@ public:
     cellOf(z, nz_, c.k, c.fz);
     return sampleCell(c);
   }
-  // Trilinear interpolation within a cell located by the scalar sampler (same grid).
-  // The same per-component lerps in the same order as scalar code would do, four lanes at a
-  // time (the fourth is 0), so the same bits. Cells come from cellOf (i <= n-2, or 0 on a
-  // one-voxel axis, where the apron repeats the voxel).
+  // Trilinear interpolation within a cell located by the scalar sampler (same grid), in the
+  // order the SIMD kernels use (x, then y, then z lerps of the decoded corners).
   [[gnu::always_inline]] inline Gradient sampleCell(const Cell& c) const {
-    const float* p = voxel(static_cast<int>(static_cast<unsigned>(c.i) >> 3), static_cast<int>(static_cast<unsigned>(c.j) >> 3),
-                           static_cast<int>(static_cast<unsigned>(c.k) >> 3), c.i & 7, c.j & 7, c.k & 7);
-    constexpr int dy = kEdge * 4, dz = kEdge * kEdge * 4;
-#if defined(__SSE2__)
-    auto lerp = [](__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(t, _mm_sub_ps(b, a))); };
-    const __m128 fx = _mm_set1_ps(c.fx), fy = _mm_set1_ps(c.fy), fz = _mm_set1_ps(c.fz);
-    const __m128 c00 = lerp(_mm_loadu_ps(p), _mm_loadu_ps(p + 4), fx);
-    const __m128 c10 = lerp(_mm_loadu_ps(p + dy), _mm_loadu_ps(p + dy + 4), fx);
-    const __m128 c01 = lerp(_mm_loadu_ps(p + dz), _mm_loadu_ps(p + dz + 4), fx);
-    const __m128 c11 = lerp(_mm_loadu_ps(p + dz + dy), _mm_loadu_ps(p + dz + dy + 4), fx);
-    alignas(16) float r[4];
-    _mm_store_ps(r, lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz));
-    return {r[0], r[1], r[2]};
-#else
-    Gradient out;
-    float* o[3] = {&out.x, &out.y, &out.z};
-    for (int a = 0; a < 3; ++a) {
-      auto l = [](float u, float w, float t) { return u + t * (w - u); };
-      const float c00 = l(p[a], p[4 + a], c.fx), c10 = l(p[dy + a], p[dy + 4 + a], c.fx);
-      const float c01 = l(p[dz + a], p[dz + 4 + a], c.fx), c11 = l(p[dz + dy + a], p[dz + dy + 4 + a], c.fx);
-      *o[a] = l(l(c00, c10, c.fy), l(c01, c11, c.fy), c.fz);
-    }
-    return out;
-#endif
+    constexpr unsigned mask = kCells - 1;
+    const std::uint32_t* p = voxel(static_cast<int>(static_cast<unsigned>(c.i) >> kShift),
+                                   static_cast<int>(static_cast<unsigned>(c.j) >> kShift),
+                                   static_cast<int>(static_cast<unsigned>(c.k) >> kShift), static_cast<int>(c.i & mask),
+                                   static_cast<int>(c.j & mask), static_cast<int>(c.k & mask));
+    constexpr int dy = kEdge, dz = kEdge * kEdge;
+    const Gradient g[8] = {decode(p[0], decodeScale_),       decode(p[1], decodeScale_),
+                           decode(p[dy], decodeScale_),      decode(p[dy + 1], decodeScale_),
+                           decode(p[dz], decodeScale_),      decode(p[dz + 1], decodeScale_),
+                           decode(p[dz + dy], decodeScale_), decode(p[dz + dy + 1], decodeScale_)};
+    auto l = [](float u, float w, float t) { return u + t * (w - u); };
+    auto axis = [&](float Gradient::*a) {
+      const float c00 = l(g[0].*a, g[1].*a, c.fx), c10 = l(g[2].*a, g[3].*a, c.fx);
+      const float c01 = l(g[4].*a, g[5].*a, c.fx), c11 = l(g[6].*a, g[7].*a, c.fx);
+      return l(l(c00, c10, c.fy), l(c01, c11, c.fy), c.fz);
+    };
+    return {axis(&Gradient::x), axis(&Gradient::y), axis(&Gradient::z)};
   }
   Gradient sampleNearest(double x, double y, double z) const;
 
 private:
-  static constexpr int kCells = 8, kEdge = 9;                  // as BrickedVolume
-  static constexpr std::int64_t kVoxels = kEdge * kEdge * kEdge; // per brick
-  const float* voxel(int bi, int bj, int bk, int lx, int ly, int lz) const {
+  const std::uint32_t* voxel(int bi, int bj, int bk, int lx, int ly, int lz) const {
     const std::int64_t brick = (static_cast<std::int64_t>(bk) * by_ + bj) * bx_ + bi;
-    return b_.data() + (brick * kVoxels + (static_cast<std::int64_t>(lz) * kEdge + ly) * kEdge + lx) * 4;
+    return b_.data() + brick * kVoxels + (static_cast<std::int64_t>(lz) * kEdge + ly) * kEdge + lx;
   }
-  std::vector<float> b_; // bricked, (x, y, z, 0) per voxel
+  std::vector<std::uint32_t> b_; // bricked, packed (x, y, z direction bytes, magnitude byte)
   int nx_ = 0, ny_ = 0, nz_ = 0, bx_ = 0, by_ = 0, bz_ = 0;
-  float maxMagnitude_ = 0.0f;
+  float maxMagnitude_ = 0.0f, decodeScale_ = 0.0f;
   GradientFilter filter_ = GradientFilter::Central;
 };
 

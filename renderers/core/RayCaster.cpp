@@ -47,8 +47,8 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
   }
   std::size_t brickedBytes() const override { return bricked.bytes(); }
   bool layout(kernels::VolumeLayout& out) const override {
-    // Offsets are 32-bit: bricks * 729 elements (times 4 for the gradients' floats).
-    if (bricked.empty() || bricked.elements() * 4 >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    // Offsets are 32-bit: elements (in bytes for 16-bit data).
+    if (bricked.empty() || bricked.elements() * 2 >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
       return false;
     }
     out.data = bricked.data();

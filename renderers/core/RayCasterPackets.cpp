@@ -32,6 +32,7 @@ bool RayCaster::preparePackets() {
   const bool needsGradients = plan_.front.gradients;
   if (needsGradients && !gradientsValid_) return false;
   k.gradients.data = needsGradients ? gradients_.data() : nullptr;
+  k.gradients.scale = gradients_.decodeScale();
   if (front_.skip) {
     k.blocks.coarseX = bricks_.bx();
     k.blocks.coarseY = bricks_.by();

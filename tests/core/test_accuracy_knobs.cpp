@@ -59,7 +59,7 @@ TEST_CASE("Sobel gradients are exact on quadratics and cut the noise variance to
   for (int z = 2; z < 8; ++z)
     for (int y = 2; y < 8; ++y)
       for (int x = 2; x < 8; ++x) {
-        const Gradient& g = sobel.at(x, y, z);
+        const Gradient g = GradientVolume::estimate(q.view(), GradientFilter::Sobel, x, y, z);
         CHECK_THAT(g.x, WithinAbs(2.0 * x + 2.0 * y, 1e-4));
         CHECK_THAT(g.y, WithinAbs(2.0 * x, 1e-4));
         CHECK_THAT(g.z, WithinAbs(3.0, 1e-4));
@@ -69,16 +69,15 @@ TEST_CASE("Sobel gradients are exact on quadratics and cut the noise variance to
   std::mt19937 rng(11);
   std::normal_distribution<float> n01(0.0f, 1.0f);
   const Grid<float> noise = makeGrid<float>(40, 40, 40, [&](int, int, int) { return n01(rng); });
-  GradientVolume central, smooth;
-  central.build(noise.view(), GradientFilter::Central);
-  smooth.build(noise.view(), GradientFilter::Sobel);
   double vc = 0, vs = 0;
   int count = 0;
   for (int z = 1; z < 39; ++z)
     for (int y = 1; y < 39; ++y)
       for (int x = 1; x < 39; ++x, ++count) {
-        vc += central.at(x, y, z).x * central.at(x, y, z).x;
-        vs += smooth.at(x, y, z).x * smooth.at(x, y, z).x;
+        const float c = GradientVolume::estimate(noise.view(), GradientFilter::Central, x, y, z).x;
+        const float s = GradientVolume::estimate(noise.view(), GradientFilter::Sobel, x, y, z).x;
+        vc += c * c;
+        vs += s * s;
       }
   INFO("central variance " << vc / count << ", Sobel " << vs / count);
   CHECK_THAT(vc / count, WithinAbs(0.5, 0.03));

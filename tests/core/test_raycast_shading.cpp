@@ -53,11 +53,12 @@ namespace {
 // Levoy's per-unit opacity goes through a 1024-entry table to the per-step opacity, so a
 // per-unit opacity a is used as some value within half an entry, 0.5 / 1023, of a. The expected
 // opacity of a path of length d therefore lies in [A(a - delta), A(a + delta)].
-void checkLevoyAlpha(float got, double a, double d) {
+void checkLevoyAlpha(float got, double a, double d, double aLo = -1, double aHi = -1) {
   const double delta = 0.5 / 1023 + 1e-6;
-  INFO("alpha " << got << " per-unit " << a << " path " << d);
-  CHECK(got >= beerLambert(std::max(0.0, a - delta), d) - 1e-6);
-  CHECK(got <= beerLambert(std::min(1.0, a + delta), d) + 1e-6);
+  if (aLo < 0) aLo = aHi = a;
+  INFO("alpha " << got << " per-unit " << a << " in [" << aLo << ", " << aHi << "] path " << d);
+  CHECK(got >= beerLambert(std::max(0.0, aLo - delta), d) - 1e-6);
+  CHECK(got <= beerLambert(std::min(1.0, aHi + delta), d) + 1e-6);
 }
 RenderParams levoyParams(float base, float radius, Rgba color, double step, bool shade) {
   RenderParams p;
@@ -131,13 +132,17 @@ TEST_CASE("Levoy render: equal values, different gradients, different opacity", 
   RayCaster rc;
   bind(rc, g);
   rc.prepare(levoyParams(12.0f, 4.0f, {1, 1, 1, 0.5f}, 0.5, false), FrameGeometry{});
-  auto expected = [](double x, double y) {
-    const double hw = 4.0 * std::sqrt(x * x + y * y) / std::sqrt(128.0);
+  const double maxG = std::sqrt(128.0);
+  auto expected = [&](double x, double y, double gradient) {
+    const double hw = 4.0 * gradient / maxG;
     return std::max(0.0, 0.5 * (1.0 - std::fabs(x * y - 12.0) / hw));
   };
   for (auto [x, y] : {std::pair{3.0, 4.0}, std::pair{8.0, 1.625}, std::pair{2.6, 5.0}, std::pair{2.0, 5.0}}) {
     const float a = rc.castRay(makeRay({x, y, -1}, {0, 0, 1}, g.dims)).a; // 5 units of path
-    checkLevoyAlpha(a, expected(x, y), 5.0);
+    // The packed gradient's magnitude is within maxG (sqrt(r) / 255 + 1 / 255^2) + 0.7% of the
+    // true one (GradientVolume.h); the opacity grows with the magnitude.
+    const double gt = std::sqrt(x * x + y * y), err = maxG * (std::sqrt(gt / maxG) / 255.0 + 1.0 / 65025.0) + 0.007 * gt;
+    checkLevoyAlpha(a, expected(x, y, gt), 5.0, expected(x, y, gt - err), expected(x, y, gt + err));
   }
   // The two value-13 rays: (8, 1.625) has g = 8.16 -> 0.327 per unit, (2.6, 5) has g = 5.64 ->
   // 0.249 per unit; (2, 5) with value 10 lies outside its half-width 1.90 -> transparent.

@@ -17,6 +17,7 @@
 using namespace voxlab::core;
 using namespace voxlab::core::testing;
 using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 
 namespace {
 
@@ -156,7 +157,7 @@ TEST_CASE("gradients of a linear field equal the analytic gradient everywhere", 
   for (int z = 0; z < 5; ++z)
     for (int y = 0; y < 7; ++y)
       for (int x = 0; x < 9; ++x) {
-        const Gradient& d = gv.at(x, y, z);
+        const Gradient d = GradientVolume::estimate(g.view(), GradientFilter::Central, x, y, z);
         INFO("voxel " << x << " " << y << " " << z);
         REQUIRE(d.x == 1.5f);
         REQUIRE(d.y == -2.25f);
@@ -164,12 +165,12 @@ TEST_CASE("gradients of a linear field equal the analytic gradient everywhere", 
       }
   // Spacing 1: the world magnitude is |(1.5, -2.25, 0.75)| (tolerance: float rounding, 1e-6).
   CHECK_THAT(gv.maxWorldMagnitude(), WithinAbs(std::sqrt(1.5 * 1.5 + 2.25 * 2.25 + 0.75 * 0.75), 1e-6));
-  // Interpolated gradients of a constant field are that constant (tolerance 1e-6: weights sum
-  // to 1 within float rounding).
+  // Interpolated gradients of a constant field are that constant, up to the packing: each
+  // direction byte rounds by at most 0.5 / 127 of the magnitude 2.8 (0.011; tolerance 0.015).
   const Gradient m = gv.sampleLinear(3.3, 0.2, 3.9);
-  CHECK_THAT(m.x, WithinAbs(1.5, 1e-6));
-  CHECK_THAT(m.y, WithinAbs(-2.25, 1e-6));
-  CHECK_THAT(m.z, WithinAbs(0.75, 1e-6));
+  CHECK_THAT(m.x, WithinAbs(1.5, 0.015));
+  CHECK_THAT(m.y, WithinAbs(-2.25, 0.015));
+  CHECK_THAT(m.z, WithinAbs(0.75, 0.015));
 }
 
 TEST_CASE("central differences are exact for a quadratic field in the interior", "[core][gradient]") {
@@ -191,7 +192,7 @@ TEST_CASE("central differences are exact for a quadratic field in the interior",
   for (int z = 0; z < n[2]; ++z)
     for (int y = 0; y < n[1]; ++y)
       for (int x = 0; x < n[0]; ++x) {
-        const Gradient& d = gv.at(x, y, z);
+        const Gradient d = GradientVolume::estimate(g.view(), GradientFilter::Central, x, y, z);
         INFO("voxel " << x << " " << y << " " << z);
         REQUIRE(d.x == static_cast<float>(expected(x, n[0], 1.0, 1.0)));
         REQUIRE(d.y == static_cast<float>(expected(y, n[1], 2.0, 1.0)));
@@ -205,20 +206,21 @@ TEST_CASE("central differences are exact for a quadratic field in the interior",
 
   SECTION("sampleLinear interpolates the stored gradients") {
     // Between interior nodes the gradient (2x, 4y, -2z) is linear: trilinear interpolation is
-    // exact up to float rounding (tolerance 1e-5 of magnitudes ~30).
+    // exact up to the packing, whose error stays below 1% of the largest magnitude (~30 here;
+    // GradientVolume.h): tolerance 0.3.
     for (Vec3 p : {Vec3{1.25, 2.5, 1.75}, Vec3{6.9, 4.1, 2.0}, Vec3{3.0, 1.0, 3.0}}) {
       const Gradient s = gv.sampleLinear(p.x, p.y, p.z);
-      CHECK_THAT(s.x, WithinAbs(2.0 * p.x, 1e-5));
-      CHECK_THAT(s.y, WithinAbs(4.0 * p.y, 1e-5));
-      CHECK_THAT(s.z, WithinAbs(-2.0 * p.z, 1e-5));
+      CHECK_THAT(s.x, WithinAbs(2.0 * p.x, 0.3));
+      CHECK_THAT(s.y, WithinAbs(4.0 * p.y, 0.3));
+      CHECK_THAT(s.z, WithinAbs(-2.0 * p.z, 0.3));
     }
     // In the first cell along x it blends the one-sided 1 at x = 0 with 2 at x = 1: 1.5 at 0.5.
-    CHECK_THAT(gv.sampleLinear(0.5, 2.0, 2.0).x, WithinAbs(1.5, 1e-6));
-    // Nearest picks the voxel (2, 4, 2) for (2.4, 3.6, 1.5): (4, 16, -4), exact.
+    CHECK_THAT(gv.sampleLinear(0.5, 2.0, 2.0).x, WithinAbs(1.5, 0.3));
+    // Nearest picks the voxel (2, 4, 2) for (2.4, 3.6, 1.5): (4, 16, -4).
     const Gradient nn = gv.sampleNearest(2.4, 3.6, 1.5);
-    CHECK(nn.x == 4.0f);
-    CHECK(nn.y == 16.0f);
-    CHECK(nn.z == -4.0f);
+    CHECK_THAT(nn.x, WithinAbs(4.0, 0.3));
+    CHECK_THAT(nn.y, WithinAbs(16.0, 0.3));
+    CHECK_THAT(nn.z, WithinAbs(-4.0, 0.3));
   }
   SECTION("maxWorldMagnitude divides by the spacing") {
     // Every axis has its largest |difference| at its upper border (15, 22, -7), all at the
@@ -231,7 +233,10 @@ TEST_CASE("central differences are exact for a quadratic field in the interior",
     GradientVolume ga;
     ga.build(a.view());
     CHECK_THAT(ga.maxWorldMagnitude(), WithinAbs(std::sqrt(349.0625), 1e-4));
-    CHECK(ga.at(8, 6, 4).y == 22.0f); // stored gradients stay in index units
+    // Stored gradients stay in index units: 22 at the corner, the largest one (packing error
+    // below 1%).
+    CHECK(GradientVolume::estimate(a.view(), GradientFilter::Central, 8, 6, 4).y == 22.0f);
+    CHECK_THAT(ga.at(8, 6, 4).y, WithinRel(22.0, 0.01));
   }
 }
 
@@ -243,8 +248,9 @@ TEST_CASE("maxWorldMagnitude of a linear field with anisotropic spacing", "[core
   GradientVolume gv;
   gv.build(g.view());
   CHECK_THAT(gv.maxWorldMagnitude(), WithinAbs(std::sqrt(21.0) / 4.0, 1e-6)); // float rounding
-  CHECK(gv.at(0, 5, 3).x == 1.0f);
-  CHECK(gv.at(0, 5, 3).y == 1.0f);
+  CHECK(GradientVolume::estimate(g.view(), GradientFilter::Central, 0, 5, 3).x == 1.0f);
+  CHECK(GradientVolume::estimate(g.view(), GradientFilter::Central, 0, 5, 3).y == 1.0f);
+  CHECK_THAT(gv.at(0, 5, 3).x, WithinRel(1.0, 0.01)); // the packing, below 1% at the maximum
 }
 
 TEST_CASE("a constant volume has zero gradients and a zero maximum", "[core][gradient]") {
@@ -269,7 +275,8 @@ TEST_CASE("a constant volume has zero gradients and a zero maximum", "[core][gra
     const Grid<float> flat = makeGrid<float>(4, 4, 1, [](int x, int, int) { return 3.0 * x; });
     GradientVolume gf;
     gf.build(flat.view());
-    CHECK(gf.at(2, 1, 0).x == 3.0f);
+    CHECK(GradientVolume::estimate(flat.view(), GradientFilter::Central, 2, 1, 0).x == 3.0f);
+    CHECK_THAT(gf.at(2, 1, 0).x, WithinRel(3.0, 0.01)); // the packing, below 1% at the maximum
     CHECK(gf.at(2, 1, 0).z == 0.0f);
     CHECK_THAT(gf.maxWorldMagnitude(), WithinAbs(3.0, 1e-6));
   }
@@ -284,5 +291,43 @@ TEST_CASE("non-finite voxels do not poison the largest gradient magnitude", "[co
   GradientVolume gv;
   gv.build(g.view());
   CHECK(gv.maxWorldMagnitude() == 2.0f);
-  CHECK(gv.at(0, 0, 0).x == 2.0f);
+  CHECK_THAT(gv.at(0, 0, 0).x, WithinRel(2.0, 0.01)); // the packing, below 1% at the maximum
+}
+
+TEST_CASE("packed gradients keep direction within 0.5 degrees and magnitude within the code's step", "[core][gradient]") {
+  // Marschner-Lobb-like detail plus a wide range of magnitudes. Direction bytes round each
+  // component by at most 0.5 / 127: at most atan(sqrt(3) * 0.5 / 127) = 0.39 degrees. The
+  // magnitude byte m = round(255 sqrt(|g| / max)) decodes within max (sqrt(r) / 255 + 1 / 255^2)
+  // of |g| (r = |g| / max), plus the direction's length error of at most 0.7%.
+  const Grid<float> g = makeGrid<float>(24, 20, 18, [](int x, int y, int z) {
+    return 100.0 * std::sin(0.7 * x) * std::cos(0.45 * y) + 0.05 * z * z + 3.0 * x;
+  });
+  GradientVolume gv;
+  gv.build(g.view());
+  double maxIndex = 0, sumAngle = 0, worstAngle = 0;
+  int n = 0;
+  for (int z = 0; z < 18; ++z)
+    for (int y = 0; y < 20; ++y)
+      for (int x = 0; x < 24; ++x) {
+        const Gradient e = GradientVolume::estimate(g.view(), GradientFilter::Central, x, y, z);
+        maxIndex = std::max(maxIndex, std::sqrt(double(e.x) * e.x + double(e.y) * e.y + double(e.z) * e.z));
+      }
+  for (int z = 0; z < 18; ++z)
+    for (int y = 0; y < 20; ++y)
+      for (int x = 0; x < 24; ++x, ++n) {
+        const Gradient e = GradientVolume::estimate(g.view(), GradientFilter::Central, x, y, z);
+        const Gradient s = gv.at(x, y, z);
+        const Vec3 a{e.x, e.y, e.z}, b{s.x, s.y, s.z};
+        const double la = length(a), lb = length(b);
+        REQUIRE(la > 0);
+        const double angle = std::acos(std::clamp(dot(a, b) / (la * lb), -1.0, 1.0)) * 180.0 / 3.14159265358979;
+        sumAngle += angle;
+        worstAngle = std::max(worstAngle, angle);
+        const double r = la / maxIndex;
+        INFO("voxel " << x << " " << y << " " << z << ", |g| " << la << ", packed " << lb);
+        REQUIRE(angle <= 0.5);
+        REQUIRE(std::fabs(lb - la) <= maxIndex * (std::sqrt(r) / 255.0 + 1.0 / (255.0 * 255.0)) + 0.007 * la + 1e-9);
+      }
+  INFO("mean angular error " << sumAngle / n << " degrees, worst " << worstAngle);
+  CHECK(sumAngle / n < 0.25);
 }

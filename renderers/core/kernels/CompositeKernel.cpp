@@ -36,13 +36,13 @@ template <typename T, bool Shade> void composite(const KernelFrame& f, RayPacket
     const Cells c = locate(df, di, f.volume, rays);
     MF look = active;
     if (bt.coarseVisible) {
-      const MF coarse = hn::And(active, gatherFlag(df, di, bt.coarseVisible, blockIndex<3>(di, c, bt.coarseX, bt.coarseY)));
+      const MF coarse = hn::And(active, gatherFlag(df, di, bt.coarseVisible, blockIndex<kCoarseShift>(di, c, bt.coarseX, bt.coarseY)));
       if (hn::AllFalse(df, coarse)) {
         k += jumpSteps(df, di, exit, rays, c, active, k, st.samplesSkipped);
         st.samplesSkipped += count(df, active);
         continue;
       }
-      look = hn::And(coarse, gatherFlag(df, di, bt.fineVisible, blockIndex<2>(di, c, bt.fineX, bt.fineY)));
+      look = hn::And(coarse, gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY)));
       st.samplesSkipped += count(df, hn::AndNot(look, active));
       if (hn::AllFalse(df, look)) {
         ++k;
@@ -62,7 +62,7 @@ template <typename T, bool Shade> void composite(const KernelFrame& f, RayPacket
       VF r = hn::GatherIndex(df, tf.r, e), g = hn::GatherIndex(df, tf.g, e), b = hn::GatherIndex(df, tf.b, e);
       if constexpr (Shade) {
         VF gx, gy, gz, nx, ny, nz;
-        gradient(df, di, f.gradients.data, offset, c, gx, gy, gz);
+        gradient(df, di, f.gradients, offset, c, gx, gy, gz);
         toWorld(df, f.shading.normalFromIndex, gx, gy, gz, nx, ny, nz);
         shade(df, di, f.shading, nx, ny, nz, r, g, b);
       }

@@ -54,7 +54,7 @@ template <typename T> void iso(const KernelFrame& f, RayPacket& p) {
     previousK = hn::IfThenElse(hn::RebindMask(di, active), kv, previousK);
     if (bt.coarseVisible) {
       const MF still = hn::AndNot(found, active);
-      const MF holds = hn::And(still, gatherFlag(df, di, bt.coarseVisible, blockIndex<3>(di, c, bt.coarseX, bt.coarseY)));
+      const MF holds = hn::And(still, gatherFlag(df, di, bt.coarseVisible, blockIndex<kCoarseShift>(di, c, bt.coarseX, bt.coarseY)));
       if (!hn::AllFalse(df, still) && hn::AllFalse(df, holds)) {
         k += jumpSteps(df, di, exit, rays, c, still, k, st.samplesSkipped);
         continue;

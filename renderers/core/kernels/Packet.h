@@ -14,7 +14,7 @@ namespace voxlab::core::kernels {
 
 constexpr int kMaxLanes = 16; // AVX-512 with float lanes; AVX2 uses 8, SSE4 and the fallback 4
 
-// The ray caster's bricked copy (BrickedVolume): 8^3-cell bricks stored as 9^3 voxels.
+// The ray caster's bricked copy (BrickedVolume): 16^3-cell bricks stored as 17^3 voxels.
 struct VolumeLayout {
   const void* data = nullptr; // BrickedVolume's voxels, padded so 4-byte gathers stay inside
   ScalarKind kind = ScalarKind::UInt8;
@@ -34,9 +34,10 @@ struct BlockTables {
   std::int32_t fineX = 1, fineY = 1;
 };
 
-// Bricked gradients as GradientVolume stores them: four floats per voxel, same bricks.
+// Bricked gradients as GradientVolume stores them: four packed bytes per voxel, same bricks.
 struct GradientLayout {
-  const float* data = nullptr;
+  const std::uint32_t* data = nullptr;
+  float scale = 0; // GradientVolume::decodeScale()
 };
 
 struct TransferLanes { // a TransferTable split into planes, so a lane gathers one float each

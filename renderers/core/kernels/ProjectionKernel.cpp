@@ -33,14 +33,14 @@ template <typename T, bool Max> void project(const KernelFrame& f, RayPacket& p)
     const Cells c = locate(df, di, f.volume, rays);
     MF look = active;
     if (bt.coarseBound) {
-      const VF coarse = hn::GatherIndex(df, bt.coarseBound, blockIndex<3>(di, c, bt.coarseX, bt.coarseY));
+      const VF coarse = hn::GatherIndex(df, bt.coarseBound, blockIndex<kCoarseShift>(di, c, bt.coarseX, bt.coarseY));
       const MF canWin = hn::And(active, beats(coarse, best));
       if (hn::AllFalse(df, canWin)) {
         k += jumpSteps(df, di, exit, rays, c, active, k, st.samplesSkipped);
         st.samplesSkipped += count(df, active);
         continue;
       }
-      const VF fine = hn::GatherIndex(df, bt.fineBound, blockIndex<2>(di, c, bt.fineX, bt.fineY));
+      const VF fine = hn::GatherIndex(df, bt.fineBound, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY));
       look = hn::And(canWin, beats(fine, best));
       st.samplesSkipped += count(df, hn::AndNot(look, active));
       if (hn::AllFalse(df, look)) {

@@ -29,8 +29,10 @@ using VF = hn::Vec<DF>;
 using VI = hn::Vec<DI>;
 using MF = hn::Mask<DF>;
 
-// BrickedVolume's geometry: 8^3 cells per brick stored as 9^3 voxels.
-constexpr int kBrickShift = 3, kEdge = 9, kBrickVoxels = kEdge * kEdge * kEdge;
+// BrickedVolume's storage: 16^3 cells per brick stored as 17^3 voxels. The block tables' coarse
+// level (BrickGrid) has 8^3-cell bricks and its fine level 4^3-cell blocks.
+constexpr int kStorageShift = 4, kEdge = (1 << kStorageShift) + 1, kBrickVoxels = kEdge * kEdge * kEdge;
+constexpr int kCoarseShift = 3, kFineShift = 2;
 
 struct Cells {
   VI i, j, k;
@@ -70,12 +72,12 @@ HWY_INLINE Cells locate(DF df, DI di, const VolumeLayout& v, const Rays& r) {
 
 // Element offset of each lane's cell corner (0, 0, 0) in the bricked copy.
 HWY_INLINE VI cellOffset(DI di, const VolumeLayout& v, const Cells& c) {
-  const VI seven = hn::Set(di, 7), edge = hn::Set(di, kEdge);
-  const VI brick = hn::Add(hn::Add(hn::Mul(hn::ShiftRight<kBrickShift>(c.k), hn::Set(di, v.strideZ)),
-                                   hn::Mul(hn::ShiftRight<kBrickShift>(c.j), hn::Set(di, v.strideY))),
-                           hn::ShiftRight<kBrickShift>(c.i));
-  const VI local = hn::Add(hn::Mul(hn::Add(hn::Mul(hn::And(c.k, seven), edge), hn::And(c.j, seven)), edge),
-                           hn::And(c.i, seven));
+  const VI mask = hn::Set(di, (1 << kStorageShift) - 1), edge = hn::Set(di, kEdge);
+  const VI brick = hn::Add(hn::Add(hn::Mul(hn::ShiftRight<kStorageShift>(c.k), hn::Set(di, v.strideZ)),
+                                   hn::Mul(hn::ShiftRight<kStorageShift>(c.j), hn::Set(di, v.strideY))),
+                           hn::ShiftRight<kStorageShift>(c.i));
+  const VI local = hn::Add(hn::Mul(hn::Add(hn::Mul(hn::And(c.k, mask), edge), hn::And(c.j, mask)), edge),
+                           hn::And(c.i, mask));
   return hn::Add(hn::Mul(brick, hn::Set(di, kBrickVoxels)), local);
 }
 
@@ -128,19 +130,33 @@ template <typename T> HWY_INLINE VF trilinear(DF df, DI di, const void* data, VI
   }
 }
 
-// The interpolated index-space gradient (GradientVolume's bricks: four floats per voxel).
-HWY_INLINE void gradient(DF df, DI di, const float* g, VI offset, const Cells& c, VF& gx, VF& gy, VF& gz) {
-  const VI base = hn::ShiftLeft<2>(offset);
-  constexpr int dy = kEdge * 4, dz = kEdge * kEdge * 4;
-  auto component = [&](int a) HWY_ATTR {
-    auto at = [&](int o) HWY_ATTR { return hn::GatherIndex(df, g, hn::Add(base, hn::Set(di, o + a))); };
-    const VF c00 = lerp(at(0), at(4), c.fx), c10 = lerp(at(dy), at(dy + 4), c.fx);
-    const VF c01 = lerp(at(dz), at(dz + 4), c.fx), c11 = lerp(at(dz + dy), at(dz + dy + 4), c.fx);
+// The interpolated index-space gradient (GradientVolume's packed bricks): each corner is one
+// 4-byte gather, decoded as GradientVolume::decode does, then lerped as sampleCell does.
+HWY_INLINE void gradient(DF df, DI di, const GradientLayout& g, VI offset, const Cells& c, VF& gx, VF& gy, VF& gz) {
+  const VF scale = hn::Set(df, g.scale);
+  const auto* base = reinterpret_cast<const std::int32_t*>(g.data);
+  struct Corner {
+    VF x, y, z;
+  };
+  auto corner = [&](int o) HWY_ATTR {
+    const VI w = hn::GatherIndex(di, base, hn::Add(offset, hn::Set(di, o)));
+    const VF m = hn::ConvertTo(df, hn::BitCast(di, hn::ShiftRight<24>(hn::BitCast(DU(), w))));
+    const VF s = hn::Mul(hn::Mul(m, m), scale);
+    return Corner{hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<24>(w))), s),
+                  hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<16>(w))), s),
+                  hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<8>(w))), s)};
+  };
+  constexpr int dy = kEdge, dz = kEdge * kEdge;
+  const Corner k000 = corner(0), k100 = corner(1), k010 = corner(dy), k110 = corner(dy + 1);
+  const Corner k001 = corner(dz), k101 = corner(dz + 1), k011 = corner(dz + dy), k111 = corner(dz + dy + 1);
+  auto axis = [&](VF Corner::*a) HWY_ATTR {
+    const VF c00 = lerp(k000.*a, k100.*a, c.fx), c10 = lerp(k010.*a, k110.*a, c.fx);
+    const VF c01 = lerp(k001.*a, k101.*a, c.fx), c11 = lerp(k011.*a, k111.*a, c.fx);
     return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
   };
-  gx = component(0);
-  gy = component(1);
-  gz = component(2);
+  gx = axis(&Corner::x);
+  gy = axis(&Corner::y);
+  gz = axis(&Corner::z);
 }
 
 // World-space normal from an index-space gradient (FrameContext::normalFromIndexF).
@@ -203,8 +219,8 @@ struct BrickExit {
   HWY_INLINE VF steps(DF df, DI di, const Rays& r, const Cells& c) const {
     const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
     auto axis = [&](VI cell, VF p, hn::Mask<DF> pos, hn::Mask<DF> move, VF inv) HWY_ATTR {
-      const VI brick = hn::ShiftRight<kBrickShift>(cell);
-      const VI face = hn::ShiftLeft<kBrickShift>(hn::Add(brick, hn::IfThenElseZero(hn::RebindMask(di, pos), hn::Set(di, 1))));
+      const VI brick = hn::ShiftRight<kCoarseShift>(cell);
+      const VI face = hn::ShiftLeft<kCoarseShift>(hn::Add(brick, hn::IfThenElseZero(hn::RebindMask(di, pos), hn::Set(di, 1))));
       const VF t = hn::Mul(hn::Sub(hn::ConvertTo(df, face), p), inv);
       return hn::IfThenElse(move, hn::Max(t, hn::Zero(df)), inf);
     };
