@@ -40,7 +40,6 @@ struct FrameContext {
   }
   double step = 1.0;
   double unitDistance = 1.0;
-  float earlyTerminationAlpha = 0.99f;
   bool opacityCorrection = true;
   // Towards the light: VTK's default light is a directional headlight, so one direction for
   // the frame, the camera axis reversed (the view direction is taken as the same, H = L).
@@ -56,6 +55,9 @@ struct SideContext {
   std::vector<std::uint8_t> visible; // per brick: can this side see anything in it
   std::vector<std::uint8_t> fineVisible; // the same per 4^3-cell block of BrickGrid's fine level
   bool skip = false;
+  // The opacity at which this side's rays stop: the plan's earlyTermination decides whether
+  // there is one (otherwise above any opacity a ray can reach).
+  float terminationAlpha = 2.0f;
   float maxGradient = 0.0f;
   std::vector<float> levoyStepAlpha; // opacity-per-unit -> opacity-per-step, 0..1 in kLevoyLut
   HeadlightShader shader;            // set up only when the side shades
@@ -256,7 +258,7 @@ template <class S, bool Shade, class Classify>
       if (!classify(v, cell, k == grid.n, c, alpha)) continue; // shading only where it counts
       c = detail::shaded<S, Shade>(s, f, sc, ray, cell, c);
       acc.under(c.r * alpha, c.g * alpha, c.b * alpha, alpha);
-      if (acc.a >= f.earlyTerminationAlpha) return false;
+      if (acc.a >= sc.terminationAlpha) return false;
     }
     return true;
   };

@@ -168,6 +168,7 @@ void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePla
     ctx.maxGradient = levoyMax_;
   }
   ctx.skip = plan.emptySpaceSkipping && bricksValid_;
+  ctx.terminationAlpha = plan.earlyTermination ? params_.earlyTerminationAlpha : 2.0f;
   if (plan.shading) ctx.shader.setup(p.lighting);
   if (p.mode == RenderMode::Levoy) {
     ctx.levoyStepAlpha.resize(SideContext::kLevoyLut);
@@ -233,7 +234,6 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   frame_.setNormalFromIndex(geometry.normalFromIndex);
   frame_.step = params_.step;
   frame_.unitDistance = params_.unitDistance;
-  frame_.earlyTerminationAlpha = params_.earlyTerminationAlpha;
   frame_.opacityCorrection = params_.opacityCorrection;
   for (int i = 0; i < 3; ++i) frame_.dims[i] = bound_->dims[i];
   // The slicer's plane: through the volume centre, facing the camera along the centre ray.
@@ -265,7 +265,8 @@ Rgba RayCaster::castRay(const Ray& ray) const {
   }
   const PlaneSplit split = splitAtPlane(ray, params_.plane);
   for (int i = 0; i < split.count; ++i) {
-    if (split.t1[i] < split.t0[i] || acc.a >= frame_.earlyTerminationAlpha) continue;
+    // A ray the front segment made opaque does not continue behind the plane.
+    if (split.t1[i] < split.t0[i] || (i > 0 && acc.a >= (split.front[0] ? front_ : back_).terminationAlpha)) continue;
     if (split.front[i]) frontFn_(s, frame_, front_, ray, split.t0[i], split.t1[i], acc);
     else backFn_(s, frame_, back_, ray, split.t0[i], split.t1[i], acc);
   }

@@ -68,7 +68,7 @@ bool RayCaster::preparePackets() {
                front_.levoyStepAlpha.data(), SideContext::kLevoyLut};
   }
   k.isoValue = side.iso.value;
-  k.earlyTerminationAlpha = params_.earlyTerminationAlpha;
+  k.earlyTerminationAlpha = front_.terminationAlpha;
   return true;
 }
 
@@ -151,7 +151,7 @@ Rgba RayCaster::finishLane(const Ray& ray, kernels::RayPacket& p, int l, RenderS
   if (mode == RenderMode::Composite || mode == RenderMode::Levoy) {
     acc = {p.r[l], p.g[l], p.b[l], p.a[l]};
     // The shorter last interval, if any, through the scalar integrator (it samples only that).
-    if (acc.a < params_.earlyTerminationAlpha && rest) frontFn_(s, frame_, front_, ray, tLast, t1, acc);
+    if (acc.a < front_.terminationAlpha && rest) frontFn_(s, frame_, front_, ray, tLast, t1, acc);
     return {acc.r, acc.g, acc.b, acc.a};
   }
   if (mode == RenderMode::Isosurface) {

@@ -74,10 +74,12 @@ SidePlan planSide(const SideParams& s, const RenderParams& p) {
   return out;
 }
 
-void describeSide(std::ostringstream& o, const char* name, const SidePlan& s) {
+void describeSide(std::ostringstream& o, const char* name, const SidePlan& s, float terminationAlpha) {
   o << name << ": " << modeName(s.mode) << (s.shading ? ", Phong shading" : ", no shading")
-    << (s.gradients ? ", reads gradients" : ", no gradients")
-    << (s.earlyTermination ? ", early ray termination" : ", no early termination")
+    << (s.gradients ? ", reads gradients" : ", no gradients");
+  if (s.earlyTermination) o << ", early ray termination at opacity " << terminationAlpha;
+  else o << ", no early termination";
+  o
     << (s.emptySpaceSkipping ? ", skips empty bricks" : "") << "\n";
 }
 } // namespace
@@ -94,14 +96,15 @@ RenderPlan makePlan(const RenderParams& p) {
   plan.opacityCorrection = p.opacityCorrection;
   plan.jitter = p.jitter;
   plan.step = p.step;
+  plan.earlyTerminationAlpha = p.earlyTerminationAlpha;
   return plan;
 }
 
 std::string RenderPlan::describe() const {
   std::ostringstream o;
-  describeSide(o, cutPlane ? "front of plane" : "volume", front);
+  describeSide(o, cutPlane ? "front of plane" : "volume", front, earlyTerminationAlpha);
   if (cutPlane) {
-    describeSide(o, "behind plane", back);
+    describeSide(o, "behind plane", back, earlyTerminationAlpha);
   } else {
     o << "cutting plane: off, no plane test\n";
   }

@@ -13,7 +13,7 @@ struct SidePlan {
   RenderMode mode = RenderMode::Composite;
   bool shading = false;          // Phong evaluated for contributing samples
   bool gradients = false;        // this side reads the gradient volume
-  bool earlyTermination = false; // the ray may stop once opaque
+  bool earlyTermination = false; // the ray stops at RenderParams::earlyTerminationAlpha
   bool emptySpaceSkipping = false;
 };
 
@@ -28,6 +28,7 @@ struct RenderPlan {
   bool opacityCorrection = true;
   bool jitter = false;
   double step = 1.0;
+  float earlyTerminationAlpha = 0.99f;
 
   std::string describe() const; // one line per decision
 };
