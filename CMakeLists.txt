@@ -25,6 +25,7 @@ set(VOXLAB_VTK_MODULES
 find_package(VTK 9.1 REQUIRED COMPONENTS ${VOXLAB_VTK_MODULES})
 find_package(DICOM REQUIRED) # vtk-dicom (libvtk-dicom-dev), GDCM-backed
 find_package(ZLIB REQUIRED)
+find_package(hwy REQUIRED) # Google Highway (libhwy-dev): SIMD kernels with run-time dispatch
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
 set(CMAKE_AUTOMOC ON)
 

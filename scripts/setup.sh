@@ -14,7 +14,7 @@ action=${1:-run}
 preset=${VOXLAB_PRESET:-release}
 
 packages=(cmake ninja-build g++ pkg-config
-  qt6-base-dev libqt6opengl6-dev libvtk9-dev libvtk-dicom-dev catch2 zlib1g-dev
+  qt6-base-dev libqt6opengl6-dev libvtk9-dev libvtk-dicom-dev catch2 zlib1g-dev libhwy-dev
   xvfb xauth libgl1-mesa-dri
   invesalius-examples mricron-data)
 
