@@ -19,6 +19,7 @@
 #include <vtkPointData.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
+#include "io/CheckedSize.h"
 #include "io/PropertyList.h"
 #include "io/TarGzArchive.h"
 
@@ -27,6 +28,9 @@ namespace voxlab {
 vtkStandardNewMacro(Inv3Reader);
 
 namespace {
+
+// main.plist is a few kilobytes; a member claiming more is not a project file.
+constexpr std::uint64_t kMaxPlistBytes = 16u << 20;
 
 std::string baseName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -115,6 +119,10 @@ bool Inv3Reader::ParseMainPlist(const std::vector<char>& text) {
       return Fail(vtkErrorCode::FileFormatError, "invalid matrix shape");
     Dims[i] = static_cast<int>(n.number);
   }
+  const VolumeSize size = volumeSize({Dims[0], Dims[1], Dims[2]}, 1,
+                                     vtkDataArray::GetDataTypeSize(ScalarType));
+  if (!size.ok) return Fail(vtkErrorCode::FileFormatError, "invalid matrix shape: " + size.error);
+  MatrixBytes = size.bytes;
   if (const PlistValue* spacing = root.get("spacing")) {
     if (spacing->kind != PlistValue::Kind::Array || spacing->items.size() != 3)
       return Fail(vtkErrorCode::FileFormatError, "spacing is not an array of 3 numbers");
@@ -163,10 +171,12 @@ int Inv3Reader::RequestInformation(vtkInformation*, vtkInformationVector**,
   std::fill(Spacing, Spacing + 3, 1.0);
   ScalarType = 0;
   MatrixFile.clear();
+  MatrixBytes = 0;
   if (FileName.empty()) return Fail(vtkErrorCode::NoFileNameError, "no file name set");
 
   // Stop right after main.plist: the sample file can be hundreds of megabytes further on.
   TarGzArchive archive;
+  archive.setMaxKeptBytes(kMaxPlistBytes);
   const bool ok = archive.read(
       FileName, [](const TarEntry& e) { return baseName(e.name) == "main.plist"; },
       [&archive](double) { return archive.find("main.plist") == nullptr; });
@@ -196,6 +206,7 @@ int Inv3Reader::RequestData(vtkInformation*, vtkInformationVector**,
   // Decompression is most of the work, so it gets most of the progress range.
   constexpr double kStreamShare = 0.8;
   TarGzArchive archive;
+  archive.setMaxKeptBytes(MatrixBytes); // a member claiming more is refused before it is read
   const bool ok = archive.read(
       FileName, [this](const TarEntry& e) { return baseName(e.name) == MatrixFile; },
       [this, &archive](double f) {
@@ -209,9 +220,9 @@ int Inv3Reader::RequestData(vtkInformation*, vtkInformationVector**,
     return Fail(vtkErrorCode::FileFormatError, "the archive holds no " + MatrixFile);
   }
   const std::uint64_t elem = static_cast<std::uint64_t>(vtkDataArray::GetDataTypeSize(ScalarType));
-  const std::uint64_t expected = static_cast<std::uint64_t>(Dims[0]) *
-                                 static_cast<std::uint64_t>(Dims[1]) *
-                                 static_cast<std::uint64_t>(Dims[2]) * elem;
+  const VolumeSize size = volumeSize({Dims[0], Dims[1], Dims[2]}, 1, static_cast<long long>(elem));
+  if (!size.ok) return Fail(vtkErrorCode::FileFormatError, "invalid matrix shape: " + size.error);
+  const std::uint64_t expected = size.bytes;
   if (data->size() != expected)
     return Fail(vtkErrorCode::FileFormatError, MatrixFile + " holds " +
                                                    std::to_string(data->size()) +

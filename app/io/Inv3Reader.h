@@ -4,6 +4,7 @@
 // "window_level"/"window_width"; "name") and the raw little-endian sample file it names
 // (usually matrix.dat), x fastest. Masks and surfaces in the archive are listed but not loaded.
 // Errors are reported with vtkErrorMacro and leave GetErrorCode() != 0.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,7 @@ private:
   double Spacing[3] = {1, 1, 1};
   int ScalarType = 0;
   std::string MatrixFile;
+  std::uint64_t MatrixBytes = 0; // what the shape and dtype promise, checked for overflow
 
   bool Fail(unsigned long errorCode, const std::string& reason); // vtkErrorMacro; returns false
   bool ParseMainPlist(const std::vector<char>& text);

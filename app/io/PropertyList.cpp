@@ -5,10 +5,44 @@
 
 #include <vtkCommand.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
 
 namespace voxlab {
+
+namespace {
+// A hostile file could nest deep enough to exhaust the stack or memory: the parser counts the
+// depth as it reads, keeps no element below the limit and stops reading at the next block.
+constexpr int kMaxDepth = 64;
+
+class BoundedDepthParser : public vtkXMLDataParser {
+public:
+  static BoundedDepthParser* New();
+  vtkTypeMacro(BoundedDepthParser, vtkXMLDataParser)
+  bool tooDeep() const { return tooDeep_; }
+
+protected:
+  BoundedDepthParser() = default;
+  void StartElement(const char* name, const char** atts) override {
+    if (++depth_ > kMaxDepth + 1) { // + 1: the <plist> element itself
+      tooDeep_ = true;
+      return;
+    }
+    vtkXMLDataParser::StartElement(name, atts);
+  }
+  void EndElement(const char* name) override {
+    if (depth_-- > kMaxDepth + 1) return; // never opened in the tree
+    vtkXMLDataParser::EndElement(name);
+  }
+  int ParsingComplete() override { return tooDeep_ || vtkXMLDataParser::ParsingComplete(); }
+
+private:
+  int depth_ = 0;
+  bool tooDeep_ = false;
+};
+vtkStandardNewMacro(BoundedDepthParser);
+} // namespace
 
 const PlistValue* PlistValue::get(const std::string& key) const {
   if (kind != Kind::Dict) return nullptr;
@@ -41,8 +75,7 @@ std::string trimmed(const char* s) {
 }
 
 bool convert(vtkXMLDataElement* e, PlistValue& out, std::string& error, int depth) {
-  // A hostile file could nest deep enough to exhaust the stack.
-  if (depth > 64) {
+  if (depth > kMaxDepth) { // the parser already stopped deeper files; this guards the recursion
     error = "property list nested too deeply";
     return false;
   }
@@ -106,12 +139,17 @@ bool parsePropertyList(const std::string& xml, PlistValue& root, std::string& er
   error.clear();
   root = PlistValue();
   std::istringstream stream(xml);
-  vtkNew<vtkXMLDataParser> parser;
+  vtkNew<BoundedDepthParser> parser;
   vtkNew<CaptureError> capture;
   parser->AddObserver(vtkCommand::ErrorEvent, capture);
   parser->SetStream(&stream);
   parser->SetIgnoreCharacterData(0); // plist values live in the text, not in attributes
-  if (!parser->Parse() || !parser->GetRootElement()) {
+  const int parsed = parser->Parse();
+  if (parser->tooDeep()) {
+    error = "property list nested too deeply (more than " + std::to_string(kMaxDepth) + " levels)";
+    return false;
+  }
+  if (!parsed || !parser->GetRootElement()) {
     error = capture->message.empty() ? "not an XML document" : capture->message;
     return false;
   }

@@ -15,6 +15,10 @@ namespace {
 constexpr std::size_t kBlock = 512;
 // Large enough that progress callbacks and gzread overhead stay negligible.
 constexpr std::size_t kChunk = 1 << 20;
+// Deflate cannot expand a stream by more than about 1032:1; anything claiming more is a lie.
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
+// Metadata members (GNU long names, pax headers) are a few hundred bytes.
+constexpr std::uint64_t kMaxMetaBytes = 1 << 20;
 
 // Closes the gzFile on every exit path.
 struct GzFile {
@@ -95,8 +99,17 @@ bool TarGzArchive::read(const std::string& path, const std::function<bool(const 
   cancelled_ = false;
 
   struct stat st {};
-  const double compressedSize =
-      (stat(path.c_str(), &st) == 0 && st.st_size > 0) ? static_cast<double>(st.st_size) : 1.0;
+  if (stat(path.c_str(), &st) != 0) {
+    error_ = "cannot open " + path + ": " + std::strerror(errno);
+    return false;
+  }
+  if (!S_ISREG(st.st_mode)) { // a FIFO or device would block or never end
+    error_ = "cannot open " + path + ": not a regular file";
+    return false;
+  }
+  const double compressedSize = st.st_size > 0 ? static_cast<double>(st.st_size) : 1.0;
+  const std::uint64_t maxExpanded =
+      (static_cast<std::uint64_t>(st.st_size) + kBlock) * kMaxDeflateRatio;
   GzFile gz;
   gz.f = gzopen(path.c_str(), "rb");
   if (!gz.f) {
@@ -139,20 +152,21 @@ bool TarGzArchive::read(const std::string& path, const std::function<bool(const 
   };
   // Reads (keep) or skips an entry body plus its padding to the next block.
   std::vector<char> scratch;
+  // A kept body grows as its bytes actually arrive, so a header that lies about the size costs
+  // no more memory than the data that is really there.
   auto body = [&](std::uint64_t size, std::vector<char>* keep) -> bool {
-    if (keep) {
-      try {
-        keep->resize(static_cast<std::size_t>(size));
-      } catch (const std::bad_alloc&) {
-        error_ = "entry of " + std::to_string(size) + " bytes does not fit in memory";
-        return false;
-      }
-    } else {
-      scratch.resize(kChunk);
-    }
+    if (!keep) scratch.resize(kChunk);
     std::uint64_t done = 0;
     while (done < size) {
       const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(size - done, kChunk));
+      if (keep) {
+        try {
+          keep->resize(static_cast<std::size_t>(done) + n);
+        } catch (const std::bad_alloc&) {
+          error_ = "entry of " + std::to_string(size) + " bytes does not fit in memory";
+          return false;
+        }
+      }
       if (!readFully(keep ? keep->data() + done : scratch.data(), n)) return false;
       done += n;
       if (done < size && !report()) return false;
@@ -196,7 +210,16 @@ bool TarGzArchive::read(const std::string& path, const std::function<bool(const 
     }
     const char type = static_cast<char>(h[156]);
     const char* raw = reinterpret_cast<const char*>(h);
+    if (size > maxExpanded) {
+      error_ = "a tar member claims " + std::to_string(size) + " bytes, more than this " +
+               std::to_string(st.st_size) + "-byte archive can hold";
+      return false;
+    }
     if (type == 'L' || type == 'x') {
+      if (size > kMaxMetaBytes) {
+        error_ = "a tar name or pax header of " + std::to_string(size) + " bytes";
+        return false;
+      }
       std::vector<char> meta;
       if (!body(size, &meta)) return false;
       if (type == 'L') {
@@ -207,6 +230,11 @@ bool TarGzArchive::read(const std::string& path, const std::function<bool(const 
       continue;
     }
     if (hasPaxSize) size = paxSize;
+    if (size > maxExpanded) {
+      error_ = "a tar member claims " + std::to_string(size) + " bytes, more than this " +
+               std::to_string(st.st_size) + "-byte archive can hold";
+      return false;
+    }
     TarEntry entry;
     entry.size = size;
     if (!longName.empty()) {
@@ -222,6 +250,11 @@ bool TarGzArchive::read(const std::string& path, const std::function<bool(const 
     const bool regular = (type == '0' || type == '\0') && !entry.name.empty() &&
                          entry.name.back() != '/';
     const bool keep = regular && wanted && wanted(entry);
+    if (keep && maxKept_ > 0 && size > maxKept_) {
+      error_ = "member " + entry.name + " claims " + std::to_string(size) + " bytes where " +
+               std::to_string(maxKept_) + " are expected";
+      return false;
+    }
     std::vector<char> data;
     // Links and devices have no body even if their size field is set.
     const std::uint64_t bodySize = (type == '1' || type == '2' || type == '3' || type == '4' ||

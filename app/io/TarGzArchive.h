@@ -28,6 +28,10 @@ public:
   const std::vector<char>* find(const std::string& baseName) const;
   const std::string& error() const { return error_; }
   bool cancelled() const { return cancelled_; }
+  // A kept member larger than this is refused before any of it is read (0: no limit beyond the
+  // archive's own bound). Every member is also refused when it claims more bytes than the
+  // compressed file could expand to (deflate's ratio is at most 1032:1).
+  void setMaxKeptBytes(std::uint64_t bytes) { maxKept_ = bytes; }
 
 private:
   std::vector<TarEntry> entries_;
@@ -35,6 +39,7 @@ private:
   std::vector<bool> kept_; // find() must not mistake a skipped (empty) entry for a kept one
   std::string error_;
   bool cancelled_ = false;
+  std::uint64_t maxKept_ = 0;
 };
 
 } // namespace voxlab
