@@ -9,6 +9,7 @@ add_library(voxlab_app STATIC
   Cli.cpp
   DicomSeries.cpp
   Document.cpp
+  MemoryBudget.cpp
   GradientHistogram.cpp
   OffscreenRender.cpp
   SampleVolumes.cpp
@@ -22,6 +23,7 @@ add_library(voxlab_app STATIC
   VolumeFormat.cpp
   VolumeInfo.cpp
   VolumeLoader.cpp
+  VtkMessageCapture.cpp
   ${PROJECT_SOURCE_DIR}/data/presets.qrc)
 set_target_properties(voxlab_app PROPERTIES AUTORCC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(voxlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

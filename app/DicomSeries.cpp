@@ -24,10 +24,37 @@ bool findDicomSeries(const std::string& folder, std::vector<DicomSeriesInfo>& se
     error = "'" + folder + "' is not a folder";
     return false;
   }
+  // The folder is walked here, bounded in depth and file count, and only regular files reach
+  // vtkDICOMDirectory: a FIFO or device among them would block the scan, and `voxlab info /`
+  // must not walk the whole disk.
   constexpr int kScanDepth = 4; // patient/study/series folder trees are rarely deeper
+  constexpr std::size_t kMaxFiles = 20000;
+  vtkNew<vtkStringArray> names;
+  std::size_t skipped = 0;
+  bool tooMany = false;
+  namespace fs = std::filesystem;
+  for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (it.depth() >= kScanDepth) it.disable_recursion_pending();
+    std::error_code statError;
+    if (it->is_directory(statError)) continue;
+    if (!it->is_regular_file(statError)) { // follows links: a link to a FIFO is skipped too
+      ++skipped;
+      continue;
+    }
+    if (static_cast<std::size_t>(names->GetNumberOfValues()) >= kMaxFiles) {
+      tooMany = true;
+      break;
+    }
+    names->InsertNextValue(it->path().string());
+  }
+  if (tooMany) {
+    error = "'" + folder + "' holds more than " + std::to_string(kMaxFiles) +
+            " files within " + std::to_string(kScanDepth) + " folder levels; open the series' own folder";
+    return false;
+  }
   vtkNew<vtkDICOMDirectory> dir;
-  dir->SetDirectoryName(folder.c_str());
-  dir->SetScanDepth(kScanDepth);
+  dir->SetInputFileNames(names);
   dir->RequirePixelDataOn();
   dir->Update();
   for (int i = 0; i < dir->GetNumberOfSeries(); ++i) {
@@ -45,7 +72,8 @@ bool findDicomSeries(const std::string& folder, std::vector<DicomSeriesInfo>& se
     series.push_back(std::move(s));
   }
   if (series.empty()) {
-    error = "no DICOM image series found in '" + folder + "'";
+    error = "no DICOM image series found in '" + folder + "'" +
+            (skipped ? " (" + std::to_string(skipped) + " entries that are not regular files skipped)" : "");
     return false;
   }
   return true;

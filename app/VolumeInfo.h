@@ -2,6 +2,7 @@
 // What the info panel and `voxlab info` show about a loaded volume.
 #include <string>
 
+#include "io/CheckedSize.h"
 #include "core/Histogram.h"
 
 class vtkImageData;
@@ -23,8 +24,10 @@ struct VolumeInfo {
   double windowWidth = 0.0;
   std::string note; // e.g. "series 2 of 3", "component 0 of 3 shown"
 
+  // 0 when the dimensions are not positive or their product would overflow.
   long long voxelCount() const {
-    return static_cast<long long>(dims[0]) * dims[1] * dims[2];
+    const VolumeSize s = volumeSize({dims[0], dims[1], dims[2]});
+    return s.ok ? static_cast<long long>(s.voxels) : 0;
   }
 };
 

@@ -1,11 +1,14 @@
 #include "VolumeLoader.h"
 
 #include "DicomSeries.h"
+#include "MemoryBudget.h"
 #include "VolumeFormat.h"
+#include "VtkMessageCapture.h"
 #include "core/AnalyticField.h"
+#include "io/CheckedSize.h"
 #include "io/FldReader.h"
+#include "io/HeaderCheck.h"
 #include "io/Inv3Reader.h"
-#include "io/MetaImageCheck.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
@@ -15,18 +18,22 @@
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkImageExtractComponents.h>
+#include <vtkInformation.h>
 #include <vtkMetaImageReader.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkNew.h>
 #include <vtkNrrdReader.h>
 #include <vtkPointData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
 #include <vtkStructuredPoints.h>
 #include <vtkStructuredPointsReader.h>
 #include <vtkXMLImageDataReader.h>
 
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <new>
 
 namespace voxlab {
 namespace {
@@ -44,7 +51,9 @@ public:
     errors_->SetClientData(this);
     errors_->SetCallback([](vtkObject*, unsigned long event, void* self, void* text) {
       auto* w = static_cast<ReaderWatch*>(self);
-      if (event == vtkCommand::ErrorEvent && text && w->firstError_.empty()) {
+      const bool truncation = event == vtkCommand::WarningEvent && text &&
+                              isTruncationWarning(static_cast<const char*>(text));
+      if ((event == vtkCommand::ErrorEvent || truncation) && text && w->firstError_.empty()) {
         w->firstError_ = static_cast<const char*>(text);
       }
     });
@@ -67,17 +76,7 @@ public:
   }
   bool cancelled() const { return cancelled_; }
   // The reader's own message, cleaned of VTK's "ERROR: In file, line N\nvtkX (0x..): " prefix.
-  std::string error() const {
-    std::string e = firstError_;
-    const auto colon = e.find("): ");
-    if (colon != std::string::npos) {
-      e = e.substr(colon + 3);
-    }
-    while (!e.empty() && (e.back() == '\n' || e.back() == ' ')) {
-      e.pop_back();
-    }
-    return e;
-  }
+  std::string error() const { return cleanVtkMessage(firstError_); }
 
 private:
   vtkAlgorithm* reader_;
@@ -94,9 +93,58 @@ LoadResult failure(const std::string& source, const std::string& reason) {
   return r;
 }
 
+// The bytes the reader's output will take, from its information pass (extent, scalar type and
+// components); false with a reason when the extent is empty or its size overflows.
+bool outputBytes(vtkAlgorithm* reader, std::uint64_t& bytes, std::string& why) {
+  vtkInformation* info = reader->GetOutputInformation(0);
+  int e[6] = {0, -1, 0, -1, 0, -1};
+  if (!info || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())) {
+    bytes = 0; // the reader says nothing in advance (e.g. a DICOM series): its data is checked after
+    return true;
+  }
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), e);
+  int type = VTK_DOUBLE, components = 1;
+  if (vtkInformation* field = vtkDataObject::GetActiveFieldInformation(
+          info, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS)) {
+    if (field->Has(vtkDataObject::FIELD_ARRAY_TYPE())) type = field->Get(vtkDataObject::FIELD_ARRAY_TYPE());
+    if (field->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()))
+      components = field->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS());
+  }
+  const int typeSize = vtkDataArray::GetDataTypeSize(type);
+  const VolumeSize size = volumeSize({static_cast<long long>(e[1]) - e[0] + 1,
+                                      static_cast<long long>(e[3]) - e[2] + 1,
+                                      static_cast<long long>(e[5]) - e[4] + 1},
+                                     components, typeSize > 0 ? typeSize : 8);
+  if (!size.ok) {
+    why = "its extent " + std::to_string(e[0]) + ".." + std::to_string(e[1]) + " x " +
+          std::to_string(e[2]) + ".." + std::to_string(e[3]) + " x " + std::to_string(e[4]) +
+          ".." + std::to_string(e[5]) + ": " + size.error;
+    return false;
+  }
+  bytes = size.bytes;
+  return true;
+}
+
 // Runs a configured reader and checks that it produced a complete single-component image.
-LoadResult runReader(vtkAlgorithm* reader, const std::string& source, const LoadOptions& options) {
+// `headerBytes` is what the header check found the volume needs; the reader's own information
+// pass is checked against the memory budget too before any voxel is read.
+LoadResult runReader(vtkAlgorithm* reader, const std::string& source, const LoadOptions& options,
+                     std::uint64_t headerBytes = 0) {
+  VtkMessageCapture messages; // what VTK prints during this load becomes the refusal's reason
   ReaderWatch watch(reader, options);
+  reader->UpdateInformation();
+  std::string err = watch.error().empty() ? messages.problem() : watch.error();
+  if (!err.empty() || reader->GetErrorCode() != 0) {
+    return failure(source, err.empty() ? "the reader failed without saying why" : err);
+  }
+  std::uint64_t bytes = 0;
+  if (!outputBytes(reader, bytes, err)) {
+    return failure(source, err);
+  }
+  const std::string budget = checkMemoryBudget(std::max(bytes, headerBytes));
+  if (!budget.empty()) {
+    return failure(source, budget);
+  }
   reader->Update();
   LoadResult r;
   if (watch.cancelled()) {
@@ -105,15 +153,16 @@ LoadResult runReader(vtkAlgorithm* reader, const std::string& source, const Load
     return r;
   }
   auto* out = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
-  const std::string err = watch.error();
+  err = watch.error().empty() ? messages.problem() : watch.error();
   if (!err.empty() || reader->GetErrorCode() != 0 || !out) {
     return failure(source, err.empty() ? "the reader failed without saying why" : err);
   }
   int dims[3];
   out->GetDimensions(dims);
   vtkDataArray* scalars = out->GetPointData()->GetScalars();
-  const long long expected = static_cast<long long>(dims[0]) * dims[1] * dims[2];
-  if (expected <= 0 || !scalars) {
+  const VolumeSize size = volumeSize({dims[0], dims[1], dims[2]});
+  const long long expected = static_cast<long long>(size.voxels);
+  if (!size.ok || !scalars) {
     return failure(source, "the file holds no voxels");
   }
   if (scalars->GetNumberOfTuples() != expected) {
@@ -159,6 +208,11 @@ LoadResult loadGenerated(const std::string& source) {
   }
   if (n < 2 || n > kMaxGeneratedSize) {
     return failure(source, "size must be 2.." + std::to_string(kMaxGeneratedSize));
+  }
+  const VolumeSize size = volumeSize({n, n, n}, 1, sizeof(float));
+  const std::string budget = size.ok ? checkMemoryBudget(size.bytes) : size.error;
+  if (!budget.empty()) {
+    return failure(source, budget);
   }
   std::vector<float> values;
   core::sampleField(field->kind, n, n, n, values);
@@ -278,7 +332,8 @@ std::string unsupportedReason(const std::string& path) {
 }
 } // namespace
 
-LoadResult loadVolume(const std::string& source, const LoadOptions& options) {
+namespace {
+LoadResult loadUnchecked(const std::string& source, const LoadOptions& options) {
   const VolumeFormat format = detectFormat(source);
   LoadResult r;
   if (format == VolumeFormat::Generated) {
@@ -294,18 +349,21 @@ LoadResult loadVolume(const std::string& source, const LoadOptions& options) {
     if (format == VolumeFormat::Dicom) {
       r = loadDicom(source, options);
     } else {
+      // Before anything opens the file: a FIFO or device would block, a hostile header would
+      // make the reader allocate or crash.
+      const HeaderCheck header = checkVolumeHeader(source);
+      if (!header.ok) {
+        return failure(source, header.reason);
+      }
       if (!std::ifstream(source, std::ios::binary)) {
         return failure(source, "permission denied or not a readable file");
       }
       std::string error;
-      if (format == VolumeFormat::MetaImage && !(error = checkMetaImageData(source)).empty()) {
-        return failure(source, error);
-      }
       vtkSmartPointer<vtkAlgorithm> reader = fileReader(format, source, error);
       if (!reader) {
         return failure(source, error);
       }
-      r = runReader(reader, source, options);
+      r = runReader(reader, source, options, header.bytes);
       if (r.ok) {
         r.volume.displayName = fs::path(source).filename().string();
         if (auto* inv3 = Inv3Reader::SafeDownCast(reader)) {
@@ -327,6 +385,21 @@ LoadResult loadVolume(const std::string& source, const LoadOptions& options) {
   }
   describeImage(r.volume.image, r.volume.info);
   return r;
+}
+} // namespace
+
+LoadResult loadVolume(const std::string& source, const LoadOptions& options) {
+  // The loader's boundary: nothing a reader throws may reach the caller (a worker thread or the
+  // command line), least of all std::bad_alloc from a size the checks did not foresee.
+  try {
+    return loadUnchecked(source, options);
+  } catch (const std::bad_alloc&) {
+    return failure(source, "out of memory while reading it");
+  } catch (const std::exception& e) {
+    return failure(source, std::string("the reader failed: ") + e.what());
+  } catch (...) {
+    return failure(source, "the reader failed with an unknown exception");
+  }
 }
 
 } // namespace voxlab

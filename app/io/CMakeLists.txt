@@ -5,7 +5,12 @@ add_library(voxlab_io STATIC
   TarGzArchive.cpp
   PropertyList.cpp
   Inv3Reader.cpp
-  MetaImageCheck.cpp)
+  HeaderCheck.cpp
+  HeaderFile.cpp
+  MetaImageHeaderCheck.cpp
+  NrrdHeaderCheck.cpp
+  NiftiHeaderCheck.cpp
+  VtkHeaderCheck.cpp)
 target_include_directories(voxlab_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(voxlab_io
   PUBLIC VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
