@@ -125,16 +125,15 @@ void ComparisonView::setMode(Side side, core::RenderMode mode) {
 }
 
 void ComparisonView::updateModeHint(Side side) {
-  // VTK's mappers have no slicer, iso (CPU) or Levoy mode: say so instead of failing quietly.
+  // A mode the side's mapper lacks renders composite (applyTechnique): say so instead of failing quietly.
   const int i = static_cast<int>(side);
-  const bool ours = scene_->mapperId(side) == "voxlab";
+  const MapperEntry* mapper = findMapper(scene_->mapperId(side));
   const core::RenderMode m = scene_->technique(side).mode;
-  const bool vtkHasIt = m == core::RenderMode::Composite || m == core::RenderMode::Mip ||
-                        m == core::RenderMode::MinIp;
-  mode_[i]->setToolTip(ours || vtkHasIt ? tr("Rendering mode")
-                                        : tr("VTK's mappers have no %1 mode: this side renders composite")
-                                              .arg(QString::fromLatin1(core::modeName(m))));
-  mode_[i]->setStyleSheet(ours || vtkHasIt ? QString() : QString("color: #c08000"));
+  const bool supported = !mapper || mapper->supports(m);
+  mode_[i]->setToolTip(supported ? tr("Rendering mode")
+                                 : tr("%1 has no %2 mode: this side renders composite")
+                                       .arg(QString::fromStdString(mapper->label), QString::fromLatin1(core::modeName(m))));
+  mode_[i]->setStyleSheet(supported ? QString() : QString("color: #c08000"));
 }
 
 void ComparisonView::setMapper(Side side, const std::string& id) {

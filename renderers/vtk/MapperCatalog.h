@@ -9,6 +9,8 @@
 #include <vtkSmartPointer.h>
 #include <vtkVolumeMapper.h>
 
+#include "core/RenderParams.h"
+
 namespace voxlab {
 
 struct MapperEntry {
@@ -16,10 +18,20 @@ struct MapperEntry {
   std::string label;       // menu text
   std::string description; // one line for --help and tooltips
   std::function<vtkSmartPointer<vtkVolumeMapper>()> create;
+  // What it can do: the modes it renders (others render composite, see applyTechnique) and
+  // whether it honours the cutting plane with a mode per side of it.
+  std::vector<core::RenderMode> modes;
+  bool cutPlane = false;
+
+  bool supports(core::RenderMode mode) const;
 };
 
 const std::vector<MapperEntry>& mapperCatalog();
 const MapperEntry* findMapper(const std::string& id);
 std::string mapperIdList(); // "gpu, fixedpoint, smart" for messages
+
+// The pair the window opens with before anything is remembered, and that `voxlab render`
+// renders without --mapper: side 0 (left) our ray caster, side 1 (right) VTK's CPU reference.
+const MapperEntry& defaultMapper(int side);
 
 } // namespace voxlab
