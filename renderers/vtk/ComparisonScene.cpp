@@ -78,6 +78,8 @@ void ComparisonScene::setInput(vtkImageData* image) {
       m->SetInputData(image);
     }
   }
+  // The default step follows the voxel spacing: VTK's mappers and the labels get the new one.
+  for (Side s : {Side::Left, Side::Right}) applySide(s);
 }
 
 vtkImageData* ComparisonScene::input() const { return input_; }
@@ -116,11 +118,24 @@ bool ComparisonScene::setMapper(Side which, const std::string& mapperId) {
   if (auto* old = side.volume->GetMapper()) {
     old->ReleaseGraphicsResources(window_);
   }
-  applyTechnique(mapper, side.technique);
   side.volume->SetMapper(mapper);
   side.mapperId = mapperId;
-  side.label->SetInput(entry->label.c_str());
+  side.mapperLabel = entry->label;
+  applySide(which);
   return true;
+}
+
+void ComparisonScene::applySide(Side which) {
+  SideState& side = sides_[index(which)];
+  vtkVolumeMapper* m = mapper(which);
+  if (!m) return;
+  applyTechnique(m, side.technique, input_);
+  side.label->SetInput(describeSide(side.mapperLabel, m, side.technique, input_).c_str());
+}
+
+std::string ComparisonScene::labelText(Side side) const {
+  const char* text = sides_[index(side)].label->GetInput();
+  return text ? text : "";
 }
 
 vtkVolumeMapper* ComparisonScene::mapper(Side side) const {
@@ -128,11 +143,8 @@ vtkVolumeMapper* ComparisonScene::mapper(Side side) const {
 }
 
 void ComparisonScene::setTechnique(Side which, const Technique& technique) {
-  SideState& side = sides_[index(which)];
-  side.technique = technique;
-  if (auto* m = mapper(which)) {
-    applyTechnique(m, technique);
-  }
+  sides_[index(which)].technique = technique;
+  applySide(which);
 }
 
 std::string ComparisonScene::planDescription(Side side) const {

@@ -46,7 +46,9 @@ public:
   const std::string& mapperId(Side side) const { return sides_[index(side)].mapperId; }
   vtkVolumeMapper* mapper(Side side) const;
 
-  // Mode and its parameters for one side; kept across mapper changes.
+  // Mode and its parameters for one side; kept across mapper changes. VTK's mappers get them
+  // (their step from effectiveSampleDistance with this scene's input) here, on a mapper change
+  // and on a new input.
   void setTechnique(Side side, const Technique& technique);
   const Technique& technique(Side side) const { return sides_[index(side)].technique; }
   // The render plan of the side's last frame when it runs our mapper, else empty.
@@ -59,6 +61,8 @@ public:
   vtkRenderer* renderer(Side side) const;
   void resetCamera(ViewOrientation orientation);
   void setShowLabels(bool show);
+  // The side's corner label: mapper, mode it renders and step ("VTK GPU ray cast · mip · step 0.5").
+  std::string labelText(Side side) const;
 
   // Wall time of the side's last render, including waiting for the GL pipeline to finish, in ms.
   double lastFrameMs(Side side) const { return sides_[index(side)].lastFrameMs; }
@@ -67,6 +71,7 @@ private:
   struct SideState;
   static std::size_t index(Side s) { return static_cast<std::size_t>(s); }
   void attachTimer(SideState& side);
+  void applySide(Side side); // technique -> mapper, and the label that says what it does
   void updateViewports();
 
   struct SideState {
@@ -74,6 +79,7 @@ private:
     vtkSmartPointer<vtkVolume> volume;
     vtkSmartPointer<vtkTextActor> label;
     std::string mapperId;
+    std::string mapperLabel; // the catalogue's name
     Technique technique;
     double startSeconds = 0.0;
     double lastFrameMs = 0.0;

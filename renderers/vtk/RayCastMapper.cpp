@@ -140,10 +140,7 @@ core::RenderParams RayCastMapper::BuildParams(vtkVolume* vol, bool interactive) 
   if (input && input->GetPointData()->GetScalars()) {
     input->GetPointData()->GetScalars()->GetRange(range, 0);
   }
-  double spacing[3] = {1, 1, 1};
-  if (input) input->GetSpacing(spacing);
-  const double minSpacing = std::min({std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2])});
-  p.step = t.sampleDistance > 0 ? t.sampleDistance : 0.5 * (minSpacing > 0 ? minSpacing : 1.0);
+  p.step = effectiveSampleDistance(t, input); // the step VTK's mappers get too (applyTechnique)
   if (interactive) p.step *= t.interactiveStepFactor;
   p.unitDistance = prop->GetScalarOpacityUnitDistance(0);
   p.interpolation = prop->GetInterpolationType() == VTK_NEAREST_INTERPOLATION

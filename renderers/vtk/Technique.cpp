@@ -4,14 +4,27 @@
 
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkImageData.h>
 #include <vtkSmartVolumeMapper.h>
 #include <vtkVolumeMapper.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 namespace voxlab {
 
-bool applyTechnique(vtkVolumeMapper* mapper, const Technique& t) {
+double effectiveSampleDistance(const Technique& t, vtkImageData* input) {
+  if (t.sampleDistance > 0) return t.sampleDistance;
+  double spacing[3] = {1, 1, 1};
+  if (input) input->GetSpacing(spacing);
+  const double minSpacing = std::min({std::fabs(spacing[0]), std::fabs(spacing[1]), std::fabs(spacing[2])});
+  return 0.5 * (minSpacing > 0 ? minSpacing : 1.0);
+}
+
+bool applyTechnique(vtkVolumeMapper* mapper, const Technique& t, vtkImageData* input) {
   if (auto* ours = RayCastMapper::SafeDownCast(mapper)) {
-    ours->SetTechnique(t);
+    ours->SetTechnique(t); // BuildParams steps at effectiveSampleDistance(t, its input)
     return true;
   }
   bool equivalent = true;
@@ -31,16 +44,49 @@ bool applyTechnique(vtkVolumeMapper* mapper, const Technique& t) {
     break;
   default: mapper->SetBlendModeToComposite(); equivalent = false; break;
   }
-  if (t.sampleDistance > 0) {
-    if (auto* fp = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper)) {
-      fp->SetSampleDistance(static_cast<float>(t.sampleDistance));
-      fp->SetAutoAdjustSampleDistances(t.interactiveAdjust ? 1 : 0);
-    } else if (auto* gpu = vtkGPUVolumeRayCastMapper::SafeDownCast(mapper)) {
-      gpu->SetSampleDistance(static_cast<float>(t.sampleDistance));
-      gpu->SetAutoAdjustSampleDistances(t.interactiveAdjust ? 1 : 0);
-    }
+  const auto step = static_cast<float>(effectiveSampleDistance(t, input));
+  if (auto* fp = vtkFixedPointVolumeRayCastMapper::SafeDownCast(mapper)) {
+    // Still frames step at SampleDistance; with auto-adjust on, frames while the camera moves
+    // step at InteractiveSampleDistance, which gets our interactive factor.
+    fp->SetSampleDistance(step);
+    fp->SetInteractiveSampleDistance(static_cast<float>(step * std::max(1.0, t.interactiveStepFactor)));
+    fp->SetAutoAdjustSampleDistances(t.interactiveAdjust ? 1 : 0);
+  } else if (auto* gpu = vtkGPUVolumeRayCastMapper::SafeDownCast(mapper)) {
+    // With auto-adjust on, VTK 9.1's GPU mapper ignores SampleDistance and steps at the smallest
+    // world spacing (vtkOpenGLGPUVolumeRayCastMapper::vtkInternal::UpdateSamplingDistance), a
+    // whole voxel: off, so that it takes the same samples as the other side.
+    gpu->SetSampleDistance(step);
+    gpu->SetAutoAdjustSampleDistances(0);
+  } else if (auto* smart = vtkSmartVolumeMapper::SafeDownCast(mapper)) {
+    // Passes SampleDistance to the mapper it picks; its own interactive switch turns the GPU
+    // mapper's auto-adjust on only while the camera moves.
+    smart->SetSampleDistance(step);
+    smart->SetAutoAdjustSampleDistances(0);
+    smart->SetInteractiveAdjustSampleDistances(t.interactiveAdjust ? 1 : 0);
   }
   return equivalent;
+}
+
+namespace {
+const char* blendName(int blend) {
+  switch (blend) {
+  case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND: return "mip";
+  case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND: return "minip";
+  case vtkVolumeMapper::ISOSURFACE_BLEND: return "iso";
+  case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND: return "average";
+  case vtkVolumeMapper::ADDITIVE_BLEND: return "additive";
+  default: return "composite";
+  }
+}
+} // namespace
+
+std::string describeSide(const std::string& label, vtkVolumeMapper* mapper, const Technique& t,
+                         vtkImageData* input) {
+  const char* mode = RayCastMapper::SafeDownCast(mapper) || !mapper ? core::modeName(t.mode)
+                                                                     : blendName(mapper->GetBlendMode());
+  char step[32];
+  std::snprintf(step, sizeof step, "%.3g", effectiveSampleDistance(t, input));
+  return label + " \u00b7 " + mode + " \u00b7 step " + step;
 }
 
 } // namespace voxlab

@@ -7,12 +7,14 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <string>
 
 #include <vtkSmartPointer.h>
 #include <vtkVolumeProperty.h>
 
 #include "core/RenderParams.h"
 
+class vtkImageData;
 class vtkVolumeMapper;
 
 namespace voxlab {
@@ -34,7 +36,7 @@ struct Technique {
   core::RenderMode mode = core::RenderMode::Composite;
   SideLook front;
   bool refineIsoHit = true;
-  double sampleDistance = 0.0;       // world units; 0: half the smallest voxel spacing
+  double sampleDistance = 0.0;       // world units; 0: half the smallest voxel spacing (every mapper)
   bool interactiveAdjust = true;     // coarser image and step while the camera moves
   int interactiveImageFactor = 2;
   double interactiveStepFactor = 2.0;
@@ -63,8 +65,20 @@ struct Technique {
   std::function<bool(double)> referenceProgress;                 // fraction done; false cancels
 };
 
-// Applies what a mapper understands of the technique. Returns false when the mapper has no
-// equivalent for the mode (e.g. the slicer or Levoy on VTK's mappers) and renders composite.
-bool applyTechnique(vtkVolumeMapper* mapper, const Technique& technique);
+// The step every mapper takes along a ray for this technique and input, in world units: the
+// technique's sampleDistance when set, else half the smallest voxel spacing (1 without an
+// input). Our mapper's frames and VTK's mappers' sample distances both come from here, so the
+// two sides of a comparison take the same samples unless the user sets them apart.
+double effectiveSampleDistance(const Technique& technique, vtkImageData* input);
+
+// Applies what a mapper understands of the technique, with VTK's mappers stepping at
+// effectiveSampleDistance(technique, input). Returns false when the mapper has no equivalent
+// for the mode (e.g. the slicer or Levoy on VTK's mappers) and renders composite.
+bool applyTechnique(vtkVolumeMapper* mapper, const Technique& technique, vtkImageData* input);
+
+// What a side of the view shows in its corner: the mapper, the mode it actually renders and its
+// step, e.g. "VTK fixed-point CPU · composite · step 0.479". `label` is the catalogue's name.
+std::string describeSide(const std::string& label, vtkVolumeMapper* mapper, const Technique& technique,
+                         vtkImageData* input);
 
 } // namespace voxlab
