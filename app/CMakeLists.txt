@@ -7,6 +7,7 @@ add_library(voxlab_app STATIC
   AccuracyStudy.cpp
   AsyncLoader.cpp
   Cli.cpp
+  CliRender.cpp
   DicomSeries.cpp
   Document.cpp
   MemoryBudget.cpp

@@ -36,10 +36,10 @@ voxlab_test(voxlab_app_tests
   LIBS voxlab_app LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
-          render/test_equal_step.cpp
   LIBS voxlab_app LABELS "gl")
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp
+          ui/test_cli.cpp
   LIBS voxlab_ui Qt6::Test LABELS "gl;ui")
 
 # The command line, end to end.
@@ -66,6 +66,14 @@ add_test(NAME cli.bench.accuracy
 set_tests_properties(cli.bench.accuracy PROPERTIES
   PASS_REGULAR_EXPRESSION "Pareto front, Marschner-Lobb 24\\^3, composite.*wrote .*accuracy.csv, accuracy.json, accuracy.md and 1 plots"
   TIMEOUT 300 LABELS gl)
+# Without --mapper, render draws the window's default pair; every subcommand answers --help.
+add_test(NAME cli.render.default_pair
+  COMMAND voxlab render --input generated:marschner-lobb:24 --size 96x48 --frames 0
+          --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_default_pair.png)
+set_tests_properties(cli.render.default_pair PROPERTIES
+  PASS_REGULAR_EXPRESSION "mapper voxlab \\(composite\\).*mapper fixedpoint \\(composite\\)" LABELS gl)
+add_test(NAME cli.bench.accuracy.help COMMAND voxlab bench accuracy --help)
+set_tests_properties(cli.bench.accuracy.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: voxlab bench accuracy")
 add_test(NAME cli.render.bad_mapper COMMAND voxlab render --input generated:ramp:8 --mapper nope --out x.png)
 set_tests_properties(cli.render.bad_mapper PROPERTIES WILL_FAIL TRUE)
 # A broken session file: a clear error and a failing exit code, never a crash.

@@ -228,16 +228,20 @@ void MainWindow::restoreSettings() {
   restoreState(s.value("window/state").toByteArray());
   recent_ = s.value("recentFiles").toStringList();
   updateRecentMenu();
-  const QString left = options_.leftMapper.isEmpty() ? s.value("view/leftMapper", "voxlab").toString() : options_.leftMapper;
-  const QString right = options_.rightMapper.isEmpty() ? s.value("view/rightMapper", "fixedpoint").toString()
-                                                       : options_.rightMapper;
-  view_->setMapper(Side::Left, left.toStdString());
-  view_->setMapper(Side::Right, right.toStdString());
+  // The command line, else what was used last, else the catalogue's default pair in the default
+  // mode (what `voxlab render` renders without --mapper).
   for (Side side : {Side::Left, Side::Right}) {
-    const QString key = side == Side::Left ? "view/leftMode" : "view/rightMode";
-    const QString given = side == Side::Left ? options_.leftMode : options_.rightMode;
-    core::RenderMode mode = core::RenderMode::Composite;
-    core::parseMode((given.isEmpty() ? s.value(key, "composite").toString() : given).toStdString(), mode);
+    const bool l = side == Side::Left;
+    const QString mapper = l ? options_.leftMapper : options_.rightMapper;
+    const QString fallback = QString::fromStdString(defaultMapper(l ? 0 : 1).id);
+    view_->setMapper(side, (mapper.isEmpty() ? s.value(l ? "view/leftMapper" : "view/rightMapper", fallback).toString()
+                                             : mapper).toStdString());
+    const QString given = l ? options_.leftMode : options_.rightMode;
+    const QString fallbackMode = QString::fromLatin1(core::modeName(SideSettings{}.mode));
+    core::RenderMode mode = SideSettings{}.mode;
+    core::parseMode((given.isEmpty() ? s.value(l ? "view/leftMode" : "view/rightMode", fallbackMode).toString() : given)
+                        .toStdString(),
+                    mode);
     view_->setMode(side, mode);
   }
   const bool single = options_.single || s.value("view/layout").toString() == "single";

@@ -1,5 +1,4 @@
-// voxlab: the viewer, and the headless `info` and `render` commands.
-#include "AccuracyStudy.h"
+// voxlab: the viewer, and the headless subcommands of Cli.h (info, render, bench ...).
 #include "Cli.h"
 #include "MainWindow.h"
 #include "VtkViewport.h"
@@ -9,8 +8,8 @@
 #include <QSurfaceFormat>
 
 #include <cstdlib>
-#include <cstring>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -44,30 +43,16 @@ bool haveDisplay() {
   std::exit(3);
 }
 
-int runViewer(int argc, char** argv, const std::vector<std::string>& args) {
+int runViewer(int argc, char** argv, const voxlab::ViewerArgs& args) {
   voxlab::WindowOptions options;
-  QString source;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto next = [&]() -> QString {
-      if (i + 1 >= args.size()) {
-        std::cerr << "voxlab: " << a << " needs a value\n";
-        std::exit(2);
-      }
-      return QString::fromStdString(args[++i]);
-    };
-    if (a == "--left") options.leftMapper = next();
-    else if (a == "--right") options.rightMapper = next();
-    else if (a == "--preset") options.preset = next();
-    else if (a == "--left-mode") options.leftMode = next();
-    else if (a == "--right-mode") options.rightMode = next();
-    else if (a == "--screenshot") options.screenshot = next();
-    else if (a == "--single") options.single = true;
-    else if (a.rfind("--", 0) == 0) {
-      std::cerr << "voxlab: unknown option '" << a << "'\n" << voxlab::usageText();
-      return 2;
-    } else source = QString::fromStdString(a);
-  }
+  options.leftMapper = QString::fromStdString(args.leftMapper);
+  options.rightMapper = QString::fromStdString(args.rightMapper);
+  options.leftMode = QString::fromStdString(args.leftMode);
+  options.rightMode = QString::fromStdString(args.rightMode);
+  options.preset = QString::fromStdString(args.preset);
+  options.screenshot = QString::fromStdString(args.screenshot);
+  options.single = args.single;
+  const QString source = QString::fromStdString(args.source);
   if (!haveDisplay()) {
     // A window nobody can see would run forever: render the view once instead.
     std::vector<std::string> extra;
@@ -104,38 +89,24 @@ int runViewer(int argc, char** argv, const std::vector<std::string>& args) {
 } // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
+  const std::vector<std::string> args(argv + 1, argv + argc);
   // Before any command: user presets live under these names (QStandardPaths::AppDataLocation).
   QCoreApplication::setOrganizationName("VoxLab");
   QCoreApplication::setApplicationName("VoxLab");
-  if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
-    std::cout << voxlab::usageText();
-    return 0;
+  const voxlab::Dispatch d = voxlab::dispatchCommand(args, std::cout, std::cerr);
+  if (d.exitCode) {
+    return *d.exitCode; // --help, --version or bad arguments, already answered
   }
-  if (!args.empty() && args[0] == "--version") {
-    std::cout << "voxlab 0.1.0\n";
-    return 0;
+  if (!d.command) {
+    return runViewer(argc, argv, d.viewer);
   }
-  if (!args.empty() && args[0] == "info") {
-    return voxlab::runInfoCommand({args.begin() + 1, args.end()});
+  if (d.command->needsDisplay && !haveDisplay()) {
+    reexecUnderXvfb(argc, argv);
   }
-  if (args.size() >= 2 && args[0] == "bench" && args[1] == "accuracy") {
-    if (!haveDisplay()) {
-      reexecUnderXvfb(argc, argv);
-    }
-    qputenv("QT_QPA_PLATFORM", "offscreen"); // the plots are drawn with QPainter, no window
-    QGuiApplication app(argc, argv);
-    return voxlab::runAccuracyBench({args.begin() + 2, args.end()});
+  std::unique_ptr<QGuiApplication> gui;
+  if (d.command->needsGui) {
+    qputenv("QT_QPA_PLATFORM", "offscreen"); // QPainter only, no window
+    gui = std::make_unique<QGuiApplication>(argc, argv);
   }
-  if (!args.empty() && args[0] == "bench") {
-    std::cerr << "voxlab bench: the benchmark is 'accuracy'\n" << voxlab::accuracyUsage();
-    return 2;
-  }
-  if (!args.empty() && args[0] == "render") {
-    if (!haveDisplay()) {
-      reexecUnderXvfb(argc, argv);
-    }
-    return voxlab::runRenderCommand({args.begin() + 1, args.end()});
-  }
-  return runViewer(argc, argv, args);
+  return d.command->run(d.args);
 }
