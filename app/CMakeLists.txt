@@ -19,6 +19,8 @@ add_library(voxlab_app STATIC
   Session.cpp
   SideComparison.cpp
   SideSettings.cpp
+  SpeedBench.cpp
+  SpeedReport.cpp
   TransferFunction.cpp
   TransferPreset.cpp
   VolumeFormat.cpp

@@ -1,5 +1,7 @@
 #include "OffscreenRender.h"
 
+#include "vtk/RayCastMapper.h"
+
 #include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -64,15 +66,14 @@ OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* p
   for (int s = 0; s < sides; ++s) {
     result.firstFrameMs[s] = scene.lastFrameMs(static_cast<Side>(s));
   }
-  std::vector<double> times[2];
   for (int f = 0; f < request.timedFrames; ++f) {
     window->Render();
     for (int s = 0; s < sides; ++s) {
-      times[s].push_back(scene.lastFrameMs(static_cast<Side>(s)));
+      result.frameMs[s].push_back(scene.lastFrameMs(static_cast<Side>(s)));
     }
   }
   for (int s = 0; s < sides; ++s) {
-    auto& t = times[s];
+    std::vector<double> t = result.frameMs[s];
     if (t.empty()) {
       result.medianFrameMs[s] = result.firstFrameMs[s];
     } else {
@@ -81,7 +82,14 @@ OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* p
     }
   }
   for (int s = 0; s < sides; ++s) {
-    result.plan[s] = scene.planDescription(static_cast<Side>(s));
+    const Side side = static_cast<Side>(s);
+    result.plan[s] = scene.planDescription(side);
+    result.step[s] = effectiveSampleDistance(scene.technique(side), volume.image);
+    result.label[s] = scene.labelText(side);
+    if (auto* ours = RayCastMapper::SafeDownCast(scene.mapper(side))) {
+      result.stats[s] = ours->GetLastStats();
+      result.derivedBytes[s] = ours->GetDerivedBytes();
+    }
   }
   result.image = captureWindow(window);
   result.ok = true;

@@ -2,7 +2,11 @@
 // Renders one frame of a volume offscreen (X/GLX, so under Xvfb when there is no display) with
 // one mapper, or two side by side, and writes it as PNG. Used by `voxlab render`, the
 // window's large screenshots and the tests.
+#include <cstddef>
 #include <string>
+#include <vector>
+
+#include "core/RenderStats.h"
 
 #include "VolumeLoader.h"
 #include "vtk/ComparisonScene.h"
@@ -44,6 +48,13 @@ struct OffscreenResult {
   double medianFrameMs[2] = {0, 0}; // of the timed frames
   RgbImage image;
   std::string plan[2]; // render plans of our mapper's sides, empty for VTK's mappers
+  // Every timed frame of each side in order: both sides render in each window frame, left then
+  // right, so the two mappers' frames interleave (A B A B) after the first.
+  std::vector<double> frameMs[2];
+  double step[2] = {0, 0};  // world units each side stepped at (effectiveSampleDistance)
+  std::string label[2];     // each side's corner label: mapper, mode, step
+  core::RenderStats stats[2];       // our mapper's last frame; zero for VTK's mappers
+  std::size_t derivedBytes[2] = {0, 0}; // what our mapper derived from the volume; 0 for VTK's
 };
 
 OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* property,
