@@ -138,15 +138,22 @@ std::string speedMarkdown(const SpeedReport& r) {
     for (const ScalingRow& row : r.scaling) {
       if (row.axis != axis) {
         axis = row.axis;
-        s += "\n| " + axis + " | ours ms | fixed-point ms | fixed-point/ours | M interp. |\n|---|---|---|---|---|\n";
+        s += "\n| " + axis + " | ours ms | fixed-point ms | fixed-point/ours | M stepped | M interp. |\n|---|---|---|---|---|---|\n";
       }
       if (!row.ok) {
-        s += "| " + row.value + " | FAILED: " + row.error + " | | | |\n";
+        s += "| " + row.value + " | FAILED: " + row.error + " | | | | |\n";
         continue;
       }
       s += "| " + row.value + " | " + times(row.ours) + " | " + times(row.vtk) + " | " + fmt("%.2f", row.ratio) +
-           " | " + millions(row.stats.samplesInterpolated) + " |\n";
+           " | " + millions(row.stats.samplesStepped) + " | " + millions(row.stats.samplesInterpolated) + " |\n";
     }
+  }
+  bool uncounted = false;
+  for (const SpeedRow& row : r.rows) uncounted |= row.ok && row.stats.samplesStepped > 0 && row.stats.samplesInterpolated == 0;
+  if (uncounted) {
+    s += "\nSamples skipped, interpolated and contributing and rays ended early read 0 where our kernels do not "
+         "count them (the scalar kernels of this build count only samples stepped); ns/sample and % ceiling "
+         "need samples interpolated and show '-' there.\n";
   }
   for (const std::string& n : r.notes) s += "\n" + n + "\n";
   return s;
