@@ -3,6 +3,8 @@
 // where both render the same thing. Prints a Markdown table; never asserts.
 //   xvfb-run -a build/release/bin/voxlab_bench_modes [--input SRC] [--size WxH] [--frames N]
 //       [--step S] [--out DIR] [--modes mip,composite,...]
+// Both mappers step at the same distance: --step S world units, else the equal default of
+// effectiveSampleDistance (half the smallest voxel spacing) that every side of VoxLab uses.
 // "cpu ms" is the process CPU time per timed frame (both mappers use every core): on a shared
 // machine it moves less than wall time when other work competes for the cores.
 #include "OffscreenRender.h"
@@ -35,7 +37,7 @@ double cpuSeconds() {
 int main(int argc, char** argv) {
   std::string input, outDir, modes;
   int width = 512, height = 512, frames = 5;
-  double step = 1.0; // VTK's default sample distance, so both mappers take the same samples
+  double step = 0.0; // 0: the equal default step (vtk/Technique.h effectiveSampleDistance)
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--input") input = argv[i + 1];
@@ -54,8 +56,10 @@ int main(int argc, char** argv) {
   }
   const LoadedVolume& vol = loaded.volume;
   const TransferPreset& tf = defaultPresetFor(vol.info.modality, vol.info.range[0]);
-  std::printf("%s, preset %s, %dx%d, step %.3g world units, median of %d frames after a first\n\n",
-              input.c_str(), tf.id.c_str(), width, height, step, frames);
+  Technique stepOnly;
+  stepOnly.sampleDistance = step;
+  std::printf("%s, preset %s, %dx%d, step %.3g world units for both mappers, median of %d frames after a first\n\n",
+              input.c_str(), tf.id.c_str(), width, height, effectiveSampleDistance(stepOnly, vol.image), frames);
   std::printf("| mode | shading | voxlab ms | fixedpoint ms | fixedpoint / voxlab | voxlab cpu ms | fixedpoint cpu ms | cpu ratio | PSNR dB |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   struct Case { core::RenderMode mode; bool shade; bool vtkEquivalent; };
