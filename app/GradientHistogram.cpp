@@ -1,4 +1,5 @@
 #include "GradientHistogram.h"
+#include "io/CheckedSize.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -18,7 +19,9 @@ GradientHistogram computeGradientHistogram(vtkImageData* image, int valueBins, i
   image->GetDimensions(d);
   double spacing[3];
   image->GetSpacing(spacing);
-  const std::uint64_t voxels = static_cast<std::uint64_t>(d[0]) * d[1] * d[2];
+  const VolumeSize size = volumeSize({d[0], d[1], d[2]});
+  if (!size.ok) return h;
+  const std::uint64_t voxels = size.voxels;
   const int stride = std::max(1, static_cast<int>(std::ceil(std::cbrt(static_cast<double>(voxels) / maxSamples))));
   auto value = [&](int x, int y, int z) {
     return scalars->GetComponent((static_cast<vtkIdType>(z) * d[1] + y) * d[0] + x, 0);

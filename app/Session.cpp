@@ -9,8 +9,18 @@
 
 #include <cmath>
 
+#include "io/HeaderFile.h"
+
 namespace voxlab {
 namespace {
+
+// Ranges of what a session may hold: beyond them VTK or TBB misbehave (threads of 100000 crash
+// TBB's start-up), or the value is not something the viewer could have written.
+constexpr double kMaxCoordinate = 1e9;
+constexpr double kMaxStepVoxels = 64;
+constexpr double kMaxThreads = 256;
+constexpr double kMaxDicomSeries = 10000;
+constexpr qint64 kMaxSessionBytes = 64 << 20; // a session with 2 x 100000 points is ~10 MB
 
 QJsonArray vec3(const double v[3]) { return QJsonArray{v[0], v[1], v[2]}; }
 
@@ -66,15 +76,22 @@ struct Reader {
       out = std::numeric_limits<float>::quiet_NaN();
       return true;
     }
-    if (!v.isDouble()) return fail(where + key, "must be a number or \"auto\"");
+    if (!v.isDouble() || !(std::abs(v.toDouble()) <= 1e30)) return fail(where + key, "must be a number or \"auto\"");
     out = static_cast<float>(v.toDouble());
+    return true;
+  }
+  // A number that must lie within [lo, hi] (a missing one keeps `out`).
+  bool ranged(const QJsonObject& o, const QString& key, const QString& where, double& out, double lo, double hi) {
+    if (!number(o, key, where, out)) return false;
+    if (out < lo || out > hi) return fail(where + key, QString("must be within %1..%2").arg(lo).arg(hi));
     return true;
   }
   bool vector3(const QJsonValue& v, const QString& where, double out[3]) {
     const QJsonArray a = v.toArray();
     if (!v.isArray() || a.size() != 3) return fail(where, "must be an array of 3 numbers");
     for (int i = 0; i < 3; ++i) {
-      if (!a[i].isDouble()) return fail(where, "must be an array of 3 numbers");
+      if (!a[i].isDouble() || !std::isfinite(a[i].toDouble())) return fail(where, "must be an array of 3 numbers");
+      if (std::abs(a[i].toDouble()) > kMaxCoordinate) return fail(where, QString("must hold values within +-%1").arg(kMaxCoordinate));
       out[i] = a[i].toDouble();
     }
     return true;
@@ -132,23 +149,22 @@ struct Reader {
     s.linearInterpolation = interp == "linear";
     s.interactive = o.value("interactive").toBool(s.interactive);
     if (!mode(o, "mode", where, s.mode) || !mode(o, "backMode", where, s.backMode) ||
-        !number(sh, "ambient", where + "shading.", s.shading.ambient) ||
-        !number(sh, "diffuse", where + "shading.", s.shading.diffuse) ||
-        !number(sh, "specular", where + "shading.", s.shading.specular) ||
-        !number(sh, "specularPower", where + "shading.", s.shading.specularPower) ||
-        !number(o, "stepVoxels", where, s.stepVoxels) ||
+        !ranged(sh, "ambient", where + "shading.", s.shading.ambient, 0, 1) ||
+        !ranged(sh, "diffuse", where + "shading.", s.shading.diffuse, 0, 1) ||
+        !ranged(sh, "specular", where + "shading.", s.shading.specular, 0, 1) ||
+        !ranged(sh, "specularPower", where + "shading.", s.shading.specularPower, 0, 128) ||
+        !ranged(o, "stepVoxels", where, s.stepVoxels, 0, kMaxStepVoxels) ||
         !number(o, "interactiveImageFactor", where, imageFactor) ||
-        !number(o, "interactiveStepFactor", where, s.interactiveStepFactor) ||
-        !number(o, "threads", where, threads) ||
+        !ranged(o, "interactiveStepFactor", where, s.interactiveStepFactor, 1, 16) ||
+        !ranged(o, "threads", where, threads, 0, kMaxThreads) ||
         !look(o.value("front").toObject(), where + "front.", s.front) ||
         !look(o.value("back").toObject(), where + "back.", s.back) ||
         !transferChoice(o, "frontTransfer", where, s.frontTransfer) ||
         !transferChoice(o, "backTransfer", where, s.backTransfer)) {
       return false;
     }
-    if (s.stepVoxels < 0) return fail(where + "stepVoxels", "must not be negative");
     if (imageFactor < 1 || imageFactor > 16) return fail(where + "interactiveImageFactor", "must be within 1..16");
-    if (threads < 0) return fail(where + "threads", "must not be negative");
+    if (threads != std::floor(threads)) return fail(where + "threads", "must be a whole number");
     s.interactiveImageFactor = static_cast<int>(imageFactor);
     s.threads = static_cast<int>(threads);
     return true;
@@ -204,7 +220,13 @@ bool sessionFromJson(const QByteArray& json, Session& out, QString& error) {
   s.source = o.value("source").toString().toStdString();
   if (s.source.empty()) return r.fail("source", "is missing");
   s.modality = o.value("modality").toString().toStdString();
-  s.dicomSeries = o.value("dicomSeries").toInt(0);
+  const QJsonValue series = o.value("dicomSeries");
+  if (!series.isUndefined()) {
+    const double d = series.toDouble(-1);
+    if (!series.isDouble() || d != std::floor(d) || d < 0 || d > kMaxDicomSeries)
+      return r.fail("dicomSeries", QString("must be a whole number within 0..%1").arg(kMaxDicomSeries));
+    s.dicomSeries = static_cast<int>(d);
+  }
   s.presetId = o.value("preset").toString().toStdString();
   const QString layout = o.value("layout").toString("side-by-side");
   if (layout != "side-by-side" && layout != "single") return r.fail("layout", "must be \"side-by-side\" or \"single\"");
@@ -219,6 +241,18 @@ bool sessionFromJson(const QByteArray& json, Session& out, QString& error) {
         !r.number(c, "parallelScale", "camera.", s.camera.parallelScale)) {
       return false;
     }
+    // VTK's fixed-point mapper corrupts its heap on a zero parallel scale; a zero view-up or a
+    // camera on its focal point has no view direction.
+    if (!(s.camera.viewAngle > 0.0 && s.camera.viewAngle < 180.0))
+      return r.fail("camera.viewAngle", "must be within (0, 180) degrees");
+    if (!(s.camera.parallelScale > 0.0 && s.camera.parallelScale <= kMaxCoordinate))
+      return r.fail("camera.parallelScale", QString("must be > 0 and at most %1").arg(kMaxCoordinate));
+    const double* up = s.camera.viewUp;
+    if (up[0] == 0 && up[1] == 0 && up[2] == 0) return r.fail("camera.viewUp", "must not be zero");
+    const double* p = s.camera.position;
+    const double* f = s.camera.focalPoint;
+    if (p[0] == f[0] && p[1] == f[1] && p[2] == f[2])
+      return r.fail("camera.position", "must differ from camera.focalPoint");
     s.camera.parallel = c.value("parallel").toBool(false);
     s.camera.valid = true;
   }
@@ -233,8 +267,10 @@ bool sessionFromJson(const QByteArray& json, Session& out, QString& error) {
     const QJsonObject t = tfs[i].toObject();
     const QJsonArray range = t.value("dataRange").toArray();
     const QString where = QString("transferFunctions[%1]").arg(i);
-    if (range.size() != 2 || !range[0].isDouble() || !range[1].isDouble()) {
-      return r.fail(where + ".dataRange", "must be [low, high]");
+    if (range.size() != 2 || !range[0].isDouble() || !range[1].isDouble() ||
+        !std::isfinite(range[0].toDouble()) || !std::isfinite(range[1].toDouble()) ||
+        range[0].toDouble() > range[1].toDouble()) {
+      return r.fail(where + ".dataRange", "must be [low, high] of finite numbers");
     }
     QString why;
     if (!TransferFunction::fromJson(t, range[0].toDouble(), range[1].toDouble(), s.transfer[static_cast<std::size_t>(i)], why)) {
@@ -247,18 +283,25 @@ bool sessionFromJson(const QByteArray& json, Session& out, QString& error) {
   double n[3] = {0, 0, 1};
   if (plane.contains("normal") && !r.vector3(plane.value("normal"), "plane.normal", n)) return false;
   if (!s.plane.setNormal(n[0], n[1], n[2])) return r.fail("plane.normal", "must not be zero");
-  if (!r.number(plane, "offset", "plane.", s.plane.offset)) return false;
+  if (!r.ranged(plane, "offset", "plane.", s.plane.offset, -kMaxCoordinate, kMaxCoordinate)) return false;
   out = std::move(s);
   return true;
 }
 
 bool saveSession(const QString& path, const Session& session, QString& error) {
   QSaveFile f(path); // temporary file + rename: a crash never leaves half a session
-  if (!f.open(QIODevice::WriteOnly)) {
+  // Unbuffered, so that write() reports what really reached the file: with Qt's buffer a write
+  // cut short at flush time (disk full, file-size limit) was committed as half a session.
+  if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
     error = QString("cannot write %1: %2").arg(path, f.errorString());
     return false;
   }
-  f.write(QJsonDocument(sessionToJson(session)).toJson());
+  const QByteArray bytes = QJsonDocument(sessionToJson(session)).toJson();
+  if (f.write(bytes) != bytes.size()) {
+    error = QString("cannot write %1: %2").arg(path, f.errorString());
+    f.cancelWriting(); // the old session stays as it was
+    return false;
+  }
   if (!f.commit()) {
     error = QString("cannot write %1: %2").arg(path, f.errorString());
     return false;
@@ -267,6 +310,16 @@ bool saveSession(const QString& path, const Session& session, QString& error) {
 }
 
 bool loadSession(const QString& path, Session& out, QString& error) {
+  std::uint64_t bytes = 0;
+  const std::string notRegular = header::regularFile(path.toStdString(), bytes);
+  if (!notRegular.empty()) { // a FIFO would block the open
+    error = QString("cannot read %1: %2").arg(path, QString::fromStdString(notRegular));
+    return false;
+  }
+  if (bytes > static_cast<std::uint64_t>(kMaxSessionBytes)) {
+    error = QString("%1 is not a valid session: %2 bytes (at most %3)").arg(path).arg(bytes).arg(kMaxSessionBytes);
+    return false;
+  }
   QFile f(path);
   if (!f.open(QIODevice::ReadOnly)) {
     error = QString("cannot read %1: %2").arg(path, f.errorString());
