@@ -17,7 +17,8 @@ function(voxlab_test name)
     VOXLAB_SHARED_DATA="${VOXLAB_SHARED_DATA}"
     VOXLAB_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
-  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}")
+  # A test that prints VOXLAB-SKIPPED: (tests/test_skip.h) shows as skipped, not passed.
+  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" SKIP_REGULAR_EXPRESSION "VOXLAB-SKIPPED:")
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
@@ -33,7 +34,8 @@ voxlab_test(voxlab_io_tests
 voxlab_test(voxlab_app_tests
   SOURCES app/test_loader.cpp app/test_presets.cpp app/test_transfer_function.cpp app/test_session.cpp
           app/test_gradient_histogram.cpp app/test_document.cpp app/test_accuracy_study.cpp
-  LIBS voxlab_app LABELS app)
+          app/test_bad_inputs.cpp app/test_limits.cpp
+  LIBS voxlab_app ZLIB::ZLIB LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
           render/test_equal_step.cpp render/test_speed_bench.cpp

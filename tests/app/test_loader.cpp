@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "../test_skip.h"
+
 #include <vtkDICOMMRGenerator.h>
 #include <vtkDICOMWriter.h>
 #include <vtkImageData.h>
@@ -222,8 +224,7 @@ TEST_CASE("generated volumes carry the analytic field", "[app][loader]") {
 
 TEST_CASE("every volume in ../shared/data opens", "[app][loader][shared]") {
   if (!fs::exists(kShared)) {
-    WARN("no ../shared/data here; skipped");
-    return;
+    VOXLAB_SKIP("no ../shared/data here");
   }
   struct Expect { const char* path; int nx, ny, nz; double minValue; };
   const Expect expected[] = {
@@ -260,8 +261,7 @@ TEST_CASE("every volume in ../shared/data opens", "[app][loader][shared]") {
 TEST_CASE("the DICOM series in ../shared/data is found and sorted", "[app][dicom][shared]") {
   const fs::path d = kShared / "dicom/vs_seg_001_t1_mr_120slices";
   if (!fs::exists(d)) {
-    WARN("no shared DICOM series here; skipped");
-    return;
+    VOXLAB_SKIP("no shared DICOM series here");
   }
   std::vector<DicomSeriesInfo> series;
   std::string error;

@@ -13,7 +13,10 @@
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 
+#include <csignal>
 #include <filesystem>
+
+#include <sys/resource.h>
 
 using namespace voxlab;
 using Catch::Matchers::Contains;
@@ -89,17 +92,57 @@ TEST_CASE("a session round-trips through JSON", "[app][session]") {
   CHECK_FALSE(back.side(0).back.isoColor.has_value());
 }
 
-TEST_CASE("sessions are saved atomically and read back from disk", "[app][session]") {
+TEST_CASE("sessions are saved and read back from disk", "[app][session]") {
   const QString path = kOut + "/session_roundtrip.json";
   QFile::remove(path);
   QString error;
   REQUIRE(saveSession(path, sampleSession(), error));
-  CHECK_FALSE(QFile::exists(path + ".tmp"));
   Session back;
   REQUIRE(loadSession(path, back, error));
   checkSame(sampleSession(), back);
   CHECK_FALSE(saveSession("/nonexistent-dir/x.json", sampleSession(), error));
   CHECK_THAT(error.toStdString(), Contains("/nonexistent-dir/x.json"));
+}
+
+TEST_CASE("a save that fails while writing leaves the old session intact", "[app][session]") {
+  // A real write failure, even as root: a file-size limit below the new session's size makes
+  // write() fail with EFBIG (SIGXFSZ ignored), as a full disk would.
+  const QString dirPath = kOut + "/atomic_save";
+  QDir(dirPath).removeRecursively();
+  REQUIRE(QDir().mkpath(dirPath));
+  const QString path = dirPath + "/session.json";
+  Session old = sampleSession();
+  old.source = "generated:ramp:8";
+  QString error;
+  REQUIRE(saveSession(path, old, error));
+  QFile f(path);
+  REQUIRE(f.open(QIODevice::ReadOnly));
+  const QByteArray oldBytes = f.readAll();
+  f.close();
+  REQUIRE(oldBytes.size() > 1000);
+
+  Session bigger = sampleSession();
+  bigger.source = std::string(4000, 'x'); // well over the limit below
+  rlimit saved{};
+  REQUIRE(getrlimit(RLIMIT_FSIZE, &saved) == 0);
+  void (*previous)(int) = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = saved;
+  small.rlim_cur = static_cast<rlim_t>(oldBytes.size() / 2);
+  REQUIRE(setrlimit(RLIMIT_FSIZE, &small) == 0);
+  const bool saved2 = saveSession(path, bigger, error);
+  setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous);
+
+  CHECK_FALSE(saved2);
+  CHECK_THAT(error.toStdString(), Contains(path.toStdString()));
+  REQUIRE(f.open(QIODevice::ReadOnly));
+  CHECK(f.readAll() == oldBytes); // byte for byte the old session
+  f.close();
+  Session back;
+  REQUIRE(loadSession(path, back, error));
+  CHECK(back.source == "generated:ramp:8");
+  // No half-written temporary file is left beside it.
+  CHECK(QDir(dirPath).entryList(QDir::Files | QDir::Hidden) == QStringList{"session.json"});
 }
 
 TEST_CASE("a broken session is refused with the reason and changes nothing", "[app][session][errors]") {

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "../test_skip.h"
+
 #include "io_test_helpers.h"
 
 #include <filesystem>
@@ -209,8 +211,7 @@ TEST_CASE("writeFld refuses what the format cannot hold", "[io][fld]") {
 TEST_CASE("FldReader reads the course's headsq.fld", "[io][fld][data]") {
   const std::string path = std::string(VOXLAB_SHARED_DATA) + "/fld/headsq.fld";
   if (!fs::exists(path)) {
-    WARN("skipped: " << path << " is absent");
-    return;
+    VOXLAB_SKIP(path << " is absent");
   }
   vtkNew<voxlab::FldReader> reader;
   vtkNew<ErrorSink> errors;

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "../test_skip.h"
+
 #include "io_test_helpers.h"
 
 #include <algorithm>
@@ -384,8 +386,7 @@ TEST_CASE("Inv3Reader reports damaged projects", "[io][inv3]") {
 TEST_CASE("Inv3Reader reads InVesalius' Cranium example", "[io][inv3][data]") {
   const std::string path = "/usr/share/doc/invesalius-examples/examples/Cranium.inv3";
   if (!fs::exists(path)) {
-    WARN("skipped: " << path << " is absent");
-    return;
+    VOXLAB_SKIP(path << " is absent");
   }
   vtkNew<voxlab::Inv3Reader> reader;
   vtkNew<ErrorSink> errors;
