@@ -129,8 +129,10 @@ Pair renderPair(const LoadedVolume& vol, const TransferPreset& preset, const Cas
     vtkProperty->SetGradientOpacity(g);
     p.vtkMode = "composite + gradient opacity";
   }
+  // The fixed-point mapper computes its encoded normals and magnitudes for shading or gradient
+  // opacity, never for MIP.
   p.vtkGradients = p.vtkMapper == "fixedpoint" && mode != core::RenderMode::Mip &&
-                   (shade || mode == core::RenderMode::Levoy);
+                   (shade || mode == core::RenderMode::Levoy || !preset.gradientOpacity.empty());
   OffscreenRequest req;
   req.leftMapper = "voxlab";
   req.rightMapper = p.vtkMapper;
