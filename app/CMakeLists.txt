@@ -7,8 +7,10 @@ add_library(voxlab_app STATIC
   AccuracyStudy.cpp
   AsyncLoader.cpp
   Cli.cpp
+  CliRender.cpp
   DicomSeries.cpp
   Document.cpp
+  MemoryBudget.cpp
   GradientHistogram.cpp
   OffscreenRender.cpp
   SampleVolumes.cpp
@@ -17,11 +19,14 @@ add_library(voxlab_app STATIC
   Session.cpp
   SideComparison.cpp
   SideSettings.cpp
+  SpeedBench.cpp
+  SpeedReport.cpp
   TransferFunction.cpp
   TransferPreset.cpp
   VolumeFormat.cpp
   VolumeInfo.cpp
   VolumeLoader.cpp
+  VtkMessageCapture.cpp
   ${PROJECT_SOURCE_DIR}/data/presets.qrc)
 set_target_properties(voxlab_app PROPERTIES AUTORCC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(voxlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
