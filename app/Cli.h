@@ -62,6 +62,7 @@ struct RenderArgs {
   std::string preset, out, interpolation;
   OffscreenRequest request; // mappers, size, camera move, frames, labels, both techniques
   LoadOptions load;
+  bool printStats = false;
   bool printPlan = false, leftModeGiven = false, rightModeGiven = false, stepGiven = false,
        interactiveGiven = false;
   int shade = -1; // -1: as the preset says

@@ -73,7 +73,7 @@ std::string renderUsage() {
          "  [--size WxH] [--azimuth DEG] [--elevation DEG] [--zoom F] [--frames N] [--series K]\n"
          "  [--mode MODE] [--right-mode MODE] [--iso V] [--shade|--no-shade] [--no-labels]\n"
          "  [--interpolation nearest|linear] [--step S] [--no-interactive]\n"
-         "  [--cut-plane NX,NY,NZ[,OFFSET]] [--back-mode MODE] [--print-plan]\n"
+         "  [--cut-plane NX,NY,NZ[,OFFSET]] [--back-mode MODE] [--print-plan] [--stats]\n"
          "usage: voxlab render --session FILE.json --out FILE.png [--size WxH]\n"
          "  renders a saved session (File > Save Session) as the window showed it\n"
          "MODE: all modes for --mapper voxlab; VTK's mappers take mip, minip and composite (gpu also\n"
@@ -122,6 +122,7 @@ std::string parseRenderArgs(const std::vector<std::string>& args, RenderArgs& ou
     else if (f == "--no-shade") out.shade = 0;
     else if (f == "--no-interactive") { left.interactiveAdjust = false; out.interactiveGiven = true; }
     else if (f == "--print-plan") out.printPlan = true;
+    else if (f == "--stats") out.printStats = true;
     else if (f == "--interpolation" && (v = a.value(f))) {
       if (*v != "nearest" && *v != "linear") error = "--interpolation must be nearest or linear, got '" + *v + "'";
       out.interpolation = *v;
@@ -142,6 +143,26 @@ std::string parseRenderArgs(const std::vector<std::string>& args, RenderArgs& ou
   }
   return {};
 }
+
+namespace {
+// What our mapper's last frame did (--stats); VTK's mappers report nothing of the kind.
+void printStats(const std::string& name, const OffscreenResult& r, int s, const LoadedVolume& vol) {
+  if (r.plan[s].empty()) {
+    std::printf("stats (%s): VTK's mapper, no statistics\n", name.c_str());
+    return;
+  }
+  const core::RenderStats& st = r.stats[s];
+  const double voxels = static_cast<double>(vol.info.dims[0]) * vol.info.dims[1] * vol.info.dims[2];
+  auto m = [](std::uint64_t n) { return static_cast<double>(n) / 1e6; };
+  std::printf("stats (%s): %.1f ms, %llu rays, samples: %.2f M stepped, %.2f M skipped by empty space, "
+              "%.2f M interpolated, %.2f M contributing; %llu rays ended early; derived data %.1f MB "
+              "(%.2f bytes a voxel)\n",
+              name.c_str(), r.medianFrameMs[s], static_cast<unsigned long long>(st.rays), m(st.samplesStepped),
+              m(st.samplesSkipped), m(st.samplesInterpolated), m(st.samplesContributing),
+              static_cast<unsigned long long>(st.raysEndedEarly), static_cast<double>(r.derivedBytes[s]) / 1e6,
+              voxels > 0 ? static_cast<double>(r.derivedBytes[s]) / voxels : 0.0);
+}
+} // namespace
 
 int runRenderCommand(const std::vector<std::string>& args) {
   RenderArgs a;
@@ -211,9 +232,13 @@ int runRenderCommand(const std::vector<std::string>& args) {
                 req.timedFrames, r.firstFrameMs[s], req.rightMapper.empty() ? req.width : req.width / 2,
                 req.height);
     if (a.printPlan) {
-      std::printf("plan (%s):\n%s", names[s]->c_str(),
-                  r.plan[s].empty() ? "  (VTK's mapper: no VoxLab render plan)\n" : r.plan[s].c_str());
+      if (r.plan[s].empty()) {
+        std::printf("plan (%s): VTK's mapper, no VoxLab render plan; %s\n", names[s]->c_str(), r.label[s].c_str());
+      } else {
+        std::printf("plan (%s):\n%s", names[s]->c_str(), r.plan[s].c_str());
+      }
     }
+    if (a.printStats) printStats(*names[s], r, s, vol);
   }
   std::printf("wrote %s\n", a.out.c_str());
   return 0;

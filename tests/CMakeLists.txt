@@ -88,3 +88,12 @@ add_test(NAME cli.render.preset_technique
   COMMAND voxlab render --input generated:sphere:24 --mapper voxlab --preset ct-mip --size 64x64 --frames 0
           --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_ct_mip.png)
 set_tests_properties(cli.render.preset_technique PROPERTIES PASS_REGULAR_EXPRESSION "mapper voxlab \\(mip\\)" LABELS gl)
+
+# --stats reports what our mapper's frame did: a small volume with empty space around a sphere
+# must show samples skipped and interpolated, and the derived data's size.
+add_test(NAME cli.render.stats
+  COMMAND voxlab render --input generated:sphere:48 --mapper voxlab --mode composite --size 96x96
+          --frames 1 --stats --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_stats.png)
+set_tests_properties(cli.render.stats PROPERTIES
+  PASS_REGULAR_EXPRESSION "stats \\(voxlab\\): [0-9.]+ ms, [1-9][0-9]* rays, samples: [0-9.]+ M stepped, [0-9.]+ M skipped by empty space, [0-9.]+ M interpolated, [0-9.]+ M contributing; [0-9]+ rays ended early; derived data [0-9.]+ MB"
+  LABELS gl)

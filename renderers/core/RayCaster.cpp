@@ -1,5 +1,6 @@
 #include "core/RayCaster.h"
 #include "core/RayCasterBound.h"
+#include "core/CubicSampler.h"
 
 #include "core/ReferenceRender.h"
 #include "core/kernels/Packet.h"
@@ -111,7 +112,7 @@ std::unique_ptr<RayCaster::Bound> bind(const void* data, const int dims[3], cons
 
 } // namespace
 
-RayCaster::RayCaster() : kernelFrame_(std::make_unique<kernels::KernelFrame>()) {}
+RayCaster::RayCaster() : st_(std::make_unique<Derived>()) {}
 RayCaster::~RayCaster() = default;
 
 void RayCaster::setVolume(ScalarKind kind, const void* data, const int dims[3],
@@ -145,7 +146,10 @@ void RayCaster::setVolume(ScalarKind kind, const void* data, const int dims[3],
 
 bool RayCaster::hasVolume() const { return static_cast<bool>(bound_); }
 
-void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePlan& plan) {
+void RayCaster::prepareSide(bool back) {
+  SideContext& ctx = back ? st_->back : st_->front;
+  const SideParams& p = back ? params_.back : params_.front;
+  const SidePlan& plan = back ? plan_.back : plan_.front;
   ctx.params = &p;
   // Without opacity correction the table's per-unit opacity is used per sample, whatever the
   // step (the accuracy study's "naive" knob).
@@ -160,9 +164,9 @@ void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePla
   if (gradientsValid_ && p.mode == RenderMode::Levoy) {
     // Levoy's triangle is scaled by the largest gradient the frame can see, which depends on
     // the normal matrix (a scaled prop or camera); cached until that matrix changes.
-    if (!levoyMaxValid_ || std::memcmp(levoyMaxMatrix_.m, frame_.normalFromIndex.m, sizeof levoyMaxMatrix_.m) != 0) {
-      levoyMax_ = gradients_.maxMagnitude(frame_.normalFromIndex);
-      levoyMaxMatrix_ = frame_.normalFromIndex;
+    if (!levoyMaxValid_ || std::memcmp(levoyMaxMatrix_.m, st_->frame.normalFromIndex.m, sizeof levoyMaxMatrix_.m) != 0) {
+      levoyMax_ = st_->gradients.maxMagnitude(st_->frame.normalFromIndex);
+      levoyMaxMatrix_ = st_->frame.normalFromIndex;
       levoyMaxValid_ = true;
     }
     ctx.maxGradient = levoyMax_;
@@ -192,13 +196,13 @@ void RayCaster::prepareSide(SideContext& ctx, const SideParams& p, const SidePla
     default: return true;
     }
   };
-  ctx.visible.resize(bricks_.count());
-  for (std::size_t b = 0; b < bricks_.count(); ++b) {
-    ctx.visible[b] = canSee(bricks_.minimum(b), bricks_.maximum(b)) ? 1 : 0;
+  ctx.visible.resize(st_->bricks.count());
+  for (std::size_t b = 0; b < st_->bricks.count(); ++b) {
+    ctx.visible[b] = canSee(st_->bricks.minimum(b), st_->bricks.maximum(b)) ? 1 : 0;
   }
-  ctx.fineVisible.resize(bricks_.fineCount());
-  for (std::size_t b = 0; b < bricks_.fineCount(); ++b) {
-    ctx.fineVisible[b] = canSee(bricks_.fineMinimum(b), bricks_.fineMaximum(b)) ? 1 : 0;
+  ctx.fineVisible.resize(st_->bricks.fineCount());
+  for (std::size_t b = 0; b < st_->bricks.fineCount(); ++b) {
+    ctx.fineVisible[b] = canSee(st_->bricks.fineMinimum(b), st_->bricks.fineMaximum(b)) ? 1 : 0;
   }
   // Three spare bytes: the SIMD kernels read a flag as a 4-byte gather.
   ctx.visible.resize(ctx.visible.size() + 3, 0);
@@ -212,12 +216,12 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   geometry_ = geometry;
   plan_ = makePlan(params_);
   if (!bound_) return;
-  if (plan_.gradientVolume && gradientsValid_ && gradients_.filter() != params_.gradientFilter) {
+  if (plan_.gradientVolume && gradientsValid_ && st_->gradients.filter() != params_.gradientFilter) {
     gradientsValid_ = false; // another estimator asked for
   }
   if (plan_.gradientVolume && !gradientsValid_) {
     levoyMaxValid_ = false;
-    bound_->buildGradients(gradients_, params_.gradientFilter);
+    bound_->buildGradients(st_->gradients, params_.gradientFilter);
     gradientsValid_ = true;
     ++gradientBuilds_;
   }
@@ -225,34 +229,34 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
     bound_->buildBricked(); // kept with the bound volume, rebuilt when setVolume() rebinds
   }
   if (plan_.brickGrid && !bricksValid_) {
-    bound_->buildBricks(bricks_);
+    bound_->buildBricks(st_->bricks);
     bricksValid_ = true;
   }
-  frame_ = FrameContext{};
-  frame_.gradients = gradientsValid_ ? &gradients_ : nullptr;
-  frame_.bricks = bricksValid_ ? &bricks_ : nullptr;
-  frame_.setNormalFromIndex(geometry.normalFromIndex);
-  frame_.step = params_.step;
-  frame_.unitDistance = params_.unitDistance;
-  frame_.opacityCorrection = params_.opacityCorrection;
-  for (int i = 0; i < 3; ++i) frame_.dims[i] = bound_->dims[i];
+  st_->frame = FrameContext{};
+  st_->frame.gradients = gradientsValid_ ? &st_->gradients : nullptr;
+  st_->frame.bricks = bricksValid_ ? &st_->bricks : nullptr;
+  st_->frame.setNormalFromIndex(geometry.normalFromIndex);
+  st_->frame.step = params_.step;
+  st_->frame.unitDistance = params_.unitDistance;
+  st_->frame.opacityCorrection = params_.opacityCorrection;
+  for (int i = 0; i < 3; ++i) st_->frame.dims[i] = bound_->dims[i];
   // The slicer's plane: through the volume centre, facing the camera along the centre ray.
   const Ray centre = pixelRay(geometry, geometry.viewportWidth / 2 - geometry.originX,
                               geometry.viewportHeight / 2 - geometry.originY, bound_->dims);
-  frame_.sliceNormal = centre.worldDirection;
-  for (int a = 0; a < 3; ++a) frame_.toLight[a] = static_cast<float>(-centre.worldDirection[a]);
-  frame_.sliceCenter = geometry.worldCenter;
-  prepareSide(front_, params_.front, plan_.front);
-  frontFn_ = bound_->segment(params_.front.mode, params_.interpolation, plan_.front.shading);
+  st_->frame.sliceNormal = centre.worldDirection;
+  for (int a = 0; a < 3; ++a) st_->frame.toLight[a] = static_cast<float>(-centre.worldDirection[a]);
+  st_->frame.sliceCenter = geometry.worldCenter;
+  prepareSide(false);
+  st_->frontFn = bound_->segment(params_.front.mode, params_.interpolation, plan_.front.shading);
   if (plan_.cutPlane) {
-    prepareSide(back_, params_.back, plan_.back);
-    backFn_ = bound_->segment(params_.back.mode, params_.interpolation, plan_.back.shading);
+    prepareSide(true);
+    st_->backFn = bound_->segment(params_.back.mode, params_.interpolation, plan_.back.shading);
   }
   packets_ = preparePackets();
 }
 
 Ray RayCaster::pixel(int px, int py) const {
-  return pixelRay(geometry_, px, py, bound_ ? bound_->dims : frame_.dims);
+  return pixelRay(geometry_, px, py, bound_ ? bound_->dims : st_->frame.dims);
 }
 
 Rgba RayCaster::castRay(const Ray& ray) const {
@@ -260,15 +264,15 @@ Rgba RayCaster::castRay(const Ray& ray) const {
   if (!bound_ || !ray.hit()) return {};
   const void* s = bound_->sampler(params_.interpolation);
   if (!plan_.cutPlane) {
-    frontFn_(s, frame_, front_, ray, ray.tNear, ray.tFar, acc);
+    st_->frontFn(s, st_->frame, st_->front, ray, ray.tNear, ray.tFar, acc);
     return {acc.r, acc.g, acc.b, acc.a};
   }
   const PlaneSplit split = splitAtPlane(ray, params_.plane);
   for (int i = 0; i < split.count; ++i) {
     // A ray the front segment made opaque does not continue behind the plane.
-    if (split.t1[i] < split.t0[i] || (i > 0 && acc.a >= (split.front[0] ? front_ : back_).terminationAlpha)) continue;
-    if (split.front[i]) frontFn_(s, frame_, front_, ray, split.t0[i], split.t1[i], acc);
-    else backFn_(s, frame_, back_, ray, split.t0[i], split.t1[i], acc);
+    if (split.t1[i] < split.t0[i] || (i > 0 && acc.a >= (split.front[0] ? st_->front : st_->back).terminationAlpha)) continue;
+    if (split.front[i]) st_->frontFn(s, st_->frame, st_->front, ray, split.t0[i], split.t1[i], acc);
+    else st_->backFn(s, st_->frame, st_->back, ray, split.t0[i], split.t1[i], acc);
   }
   return {acc.r, acc.g, acc.b, acc.a};
 }
@@ -280,9 +284,9 @@ std::vector<RayCaster::ProbeSample> RayCaster::probe(const Ray& ray, std::size_t
   const double nl = length(n);
   const Vec3 un = nl > 0 ? n * (1.0 / nl) : Vec3{0, 0, 1};
   Accum acc;
-  for (double t = ray.tNear + 0.5 * frame_.step; t <= ray.tFar && out.size() < maxSamples; t += frame_.step) {
+  for (double t = ray.tNear + 0.5 * st_->frame.step; t <= ray.tFar && out.size() < maxSamples; t += st_->frame.step) {
     const bool front = !plan_.cutPlane || dot(ray.worldOrigin + ray.worldDirection * t - params_.plane.point, un) >= 0.0;
-    const SideContext& side = front ? front_ : back_;
+    const SideContext& side = front ? st_->front : st_->back;
     ProbeSample s;
     s.t = t;
     s.value = bound_->valueAt(params_.interpolation, ray.at(t));
@@ -300,15 +304,15 @@ std::vector<RayCaster::ProbeSample> RayCaster::probe(const Ray& ray, std::size_t
 bool RayCaster::renderReferenceTile(const ReferenceOptions& options, int x0, int y0, int x1, int y1,
                                     std::uint8_t* image, int stride) const {
   if (!bound_) return false;
-  const float levoyMax = plan_.gradientVolume && gradientsValid_ ? gradients_.maxMagnitude(frame_.normalFromIndex) : 0.0f;
+  const float levoyMax = plan_.gradientVolume && gradientsValid_ ? st_->gradients.maxMagnitude(st_->frame.normalFromIndex) : 0.0f;
   return bound_->reference(params_, geometry_, levoyMax, x0, y0, x1, y1, options, image, stride);
 }
 
 std::size_t RayCaster::derivedBytes() const {
   std::size_t n = bound_ ? bound_->brickedBytes() : 0;
-  if (gradientsValid_) n += gradients_.bytes();
-  if (bricksValid_) n += bricks_.bytes();
-  for (const SideContext* c : {&front_, &back_}) n += c->visible.size() + c->fineVisible.size();
+  if (gradientsValid_) n += st_->gradients.bytes();
+  if (bricksValid_) n += st_->bricks.bytes();
+  for (const SideContext* c : {&st_->front, &st_->back}) n += c->visible.size() + c->fineVisible.size();
   return n;
 }
 
@@ -322,7 +326,7 @@ void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, 
     std::uint8_t* row = image + (static_cast<std::size_t>(y) * stride) * 4;
     for (int x = x0; x < x1; ++x) {
       const double limit = depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
-      Ray ray = pixelRay(geometry_, x, y, bound_ ? bound_->dims : frame_.dims, limit);
+      Ray ray = pixelRay(geometry_, x, y, bound_ ? bound_->dims : st_->frame.dims, limit);
       if (params_.jitter) ray.sampleOffset = pixelJitter(x + geometry_.originX, y + geometry_.originY);
       const Rgba c = castRay(ray);
       if (stats && ray.hit()) {

@@ -7,8 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/CubicSampler.h"
-#include "core/Integrators.h"
+#include "core/Math.h"
 #include "core/Ray.h"
 #include "core/RenderParams.h"
 #include "core/ReferenceRender.h"
@@ -19,7 +18,6 @@
 namespace voxlab::core {
 
 namespace kernels {
-struct KernelFrame;
 struct RayPacket;
 } // namespace kernels
 
@@ -86,11 +84,11 @@ public:
   // How often the gradient volume was built: lets tests check the cache.
   int gradientBuilds() const { return gradientBuilds_; }
 
-  struct Bound; // the volume with its scalar type resolved (defined in the .cpp)
+  struct Bound;   // the volume with its scalar type resolved (RayCasterBound.h)
+  struct Derived; // derived data and what prepare() sets up per side (RayCasterBound.h)
 
 private:
-  SegmentFn select(const SidePlan& plan) const;
-  void prepareSide(SideContext& ctx, const SideParams& params, const SidePlan& plan);
+  void prepareSide(bool back);
   bool preparePackets();
   void renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride, RenderStats* stats) const;
   Rgba finishLane(const Ray& ray, kernels::RayPacket& packet, int lane, RenderStats* stats) const;
@@ -101,18 +99,13 @@ private:
   RenderParams params_;
   RenderPlan plan_;
   FrameGeometry geometry_;
-  FrameContext frame_;
-  SideContext front_, back_;
-  SegmentFn frontFn_ = nullptr, backFn_ = nullptr;
-  GradientVolume gradients_;
-  BrickGrid bricks_;
+  std::unique_ptr<Derived> st_;
   std::uint64_t gradientVersion_ = 0, brickVersion_ = 0, version_ = 0;
   bool gradientsValid_ = false, bricksValid_ = false;
   int gradientBuilds_ = 0;
   Mat3 levoyMaxMatrix_;
   float levoyMax_ = 0.0f;
   bool levoyMaxValid_ = false;
-  std::unique_ptr<kernels::KernelFrame> kernelFrame_;
   bool packets_ = false;
   const float* depthLimits_ = nullptr;
   int depthStride_ = 0;

@@ -3,7 +3,11 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/BrickGrid.h"
+#include "core/GradientVolume.h"
+#include "core/Integrators.h"
 #include "core/RayCaster.h"
+#include "core/ReferenceRender.h"
 #include "core/kernels/Packet.h"
 
 namespace voxlab::core {
@@ -26,6 +30,15 @@ struct RayCaster::Bound {
                          int y1, const ReferenceOptions& o, std::uint8_t* image, int stride) const = 0;
   int dims[3] = {0, 0, 0};
   double spacing[3] = {1, 1, 1};
+};
+
+struct RayCaster::Derived {
+  GradientVolume gradients;
+  BrickGrid bricks;
+  FrameContext frame;
+  SideContext front, back;
+  SegmentFn frontFn = nullptr, backFn = nullptr;
+  kernels::KernelFrame kernel; // the packet kernels' view of the front side
 };
 
 // A fixed offset in [0, 1) per viewport pixel (an integer hash), so jittered images do not

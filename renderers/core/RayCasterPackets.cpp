@@ -26,49 +26,49 @@ bool RayCaster::preparePackets() {
       !packetMode(side.mode)) {
     return false;
   }
-  kernels::KernelFrame& k = *kernelFrame_;
+  kernels::KernelFrame& k = st_->kernel;
   k = kernels::KernelFrame{};
   if (!bound_->layout(k.volume)) return false;
   const bool needsGradients = plan_.front.gradients;
   if (needsGradients && !gradientsValid_) return false;
-  k.gradients.data = needsGradients ? gradients_.data() : nullptr;
-  k.gradients.scale = gradients_.decodeScale();
-  if (front_.skip) {
-    k.blocks.coarseX = bricks_.bx();
-    k.blocks.coarseY = bricks_.by();
-    k.blocks.fineX = bricks_.fineX();
-    k.blocks.fineY = bricks_.fineY();
+  k.gradients.data = needsGradients ? st_->gradients.data() : nullptr;
+  k.gradients.scale = st_->gradients.decodeScale();
+  if (st_->front.skip) {
+    k.blocks.coarseX = st_->bricks.bx();
+    k.blocks.coarseY = st_->bricks.by();
+    k.blocks.fineX = st_->bricks.fineX();
+    k.blocks.fineY = st_->bricks.fineY();
     if (isProjection(side.mode)) {
       const bool max = side.mode == RenderMode::Mip;
-      k.blocks.coarseBound = max ? bricks_.maxima() : bricks_.minima();
-      k.blocks.fineBound = max ? bricks_.fineMaxima() : bricks_.fineMinima();
+      k.blocks.coarseBound = max ? st_->bricks.maxima() : st_->bricks.minima();
+      k.blocks.fineBound = max ? st_->bricks.fineMaxima() : st_->bricks.fineMinima();
     } else {
-      k.blocks.coarseVisible = front_.visible.data();
-      k.blocks.fineVisible = front_.fineVisible.data();
+      k.blocks.coarseVisible = st_->front.visible.data();
+      k.blocks.fineVisible = st_->front.fineVisible.data();
     }
   }
-  const TransferTable& t = front_.stepTable;
-  k.transfer = {front_.planeR.data(), front_.planeG.data(), front_.planeB.data(), front_.planeA.data(),
+  const TransferTable& t = st_->front.stepTable;
+  k.transfer = {st_->front.planeR.data(), st_->front.planeG.data(), st_->front.planeB.data(), st_->front.planeA.data(),
                 t.lookupLo(), t.lookupScale(), t.lookupLast()};
   k.shade = plan_.front.shading;
-  for (int i = 0; i < 9; ++i) k.shading.normalFromIndex[i] = frame_.normalFromIndexF[i];
-  for (int a = 0; a < 3; ++a) k.shading.toLight[a] = frame_.toLight[a];
+  for (int i = 0; i < 9; ++i) k.shading.normalFromIndex[i] = st_->frame.normalFromIndexF[i];
+  for (int a = 0; a < 3; ++a) k.shading.toLight[a] = st_->frame.toLight[a];
   if (k.shade) {
-    const Lighting& l = front_.shader.lighting;
+    const Lighting& l = st_->front.shader.lighting;
     k.shading.ambient = l.ambient;
     k.shading.diffuse = l.diffuse;
     k.shading.specular = l.specular;
-    k.shading.highlight = front_.shader.table;
+    k.shading.highlight = st_->front.shader.table;
     k.shading.highlightSize = HeadlightShader::kTable;
     k.shading.flat2 = static_cast<float>(kFlatGradient * kFlatGradient);
   }
   if (side.mode == RenderMode::Levoy) {
     const LevoyParams& lp = side.levoy;
-    k.levoy = {lp.baseIntensity, lp.radius, lp.color.a, front_.maxGradient, lp.color.r, lp.color.g, lp.color.b,
-               front_.levoyStepAlpha.data(), SideContext::kLevoyLut};
+    k.levoy = {lp.baseIntensity, lp.radius, lp.color.a, st_->front.maxGradient, lp.color.r, lp.color.g, lp.color.b,
+               st_->front.levoyStepAlpha.data(), SideContext::kLevoyLut};
   }
   k.isoValue = side.iso.value;
-  k.earlyTerminationAlpha = front_.terminationAlpha;
+  k.earlyTerminationAlpha = st_->front.terminationAlpha;
   return true;
 }
 
@@ -103,7 +103,7 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
           steps = grid.n;
         } else {
           o = ray.at(ray.tNear);
-          steps = detail::stepsIn(ray.tNear, ray.tFar, dt) + 1;
+          steps = detail::EndpointGrid(ray.tNear, ray.tFar, dt).n + 1;
         }
         const Vec3 d = ray.direction * dt;
         packet.ox[l] = static_cast<float>(o.x), packet.oy[l] = static_cast<float>(o.y), packet.oz[l] = static_cast<float>(o.z);
@@ -111,11 +111,11 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
         packet.steps[l] = static_cast<std::int32_t>(std::min<long long>(steps, 1 << 30));
       }
       switch (mode) {
-      case RenderMode::Composite: kernels::compositePacket(*kernelFrame_, packet); break;
-      case RenderMode::Levoy: kernels::levoyPacket(*kernelFrame_, packet); break;
-      case RenderMode::Mip: kernels::projectionPacket(*kernelFrame_, packet, true); break;
-      case RenderMode::MinIp: kernels::projectionPacket(*kernelFrame_, packet, false); break;
-      default: kernels::isoPacket(*kernelFrame_, packet); break;
+      case RenderMode::Composite: kernels::compositePacket(st_->kernel, packet); break;
+      case RenderMode::Levoy: kernels::levoyPacket(st_->kernel, packet); break;
+      case RenderMode::Mip: kernels::projectionPacket(st_->kernel, packet, true); break;
+      case RenderMode::MinIp: kernels::projectionPacket(st_->kernel, packet, false); break;
+      default: kernels::isoPacket(st_->kernel, packet); break;
       }
       for (int l = 0; l < lanes; ++l) {
         const int x = bx + l % pw, y = by + l / pw;
@@ -141,30 +141,34 @@ Rgba RayCaster::finishLane(const Ray& ray, kernels::RayPacket& p, int l, RenderS
   const RenderMode mode = params_.front.mode;
   const double dt = params_.step, t0 = ray.tNear, t1 = ray.tFar;
   const void* s = bound_->sampler(params_.interpolation);
-  const double tLast = t0 + static_cast<double>(p.steps[l]) * dt; // where the kernel's samples end
-  const bool rest = t1 - tLast > 1e-9 * dt;
   Accum acc;
-  if (stats) {
-    ++stats->rays;
-    stats->samplesStepped += static_cast<std::uint64_t>(p.steps[l]) + (rest ? 1 : 0);
-  }
   if (mode == RenderMode::Composite || mode == RenderMode::Levoy) {
+    const detail::MidpointGrid grid(t0, t1, dt, ray.sampleOffset);
+    if (stats) {
+      ++stats->rays;
+      stats->samplesStepped += static_cast<std::uint64_t>(grid.count());
+    }
     acc = {p.r[l], p.g[l], p.b[l], p.a[l]};
     // The shorter last interval, if any, through the scalar integrator (it samples only that).
-    if (acc.a < front_.terminationAlpha && rest) frontFn_(s, frame_, front_, ray, tLast, t1, acc);
+    if (acc.a < st_->front.terminationAlpha && grid.tail) st_->frontFn(s, st_->frame, st_->front, ray, grid.tailStart(), t1, acc);
     return {acc.r, acc.g, acc.b, acc.a};
+  }
+  const detail::EndpointGrid grid(t0, t1, dt);
+  if (stats) {
+    ++stats->rays;
+    stats->samplesStepped += static_cast<std::uint64_t>(grid.last() + 1);
   }
   if (mode == RenderMode::Isosurface) {
     // From the sample before the crossing (or the last interval when none was found), the
     // scalar search refines the hit and shades it.
-    const double from = p.hit[l] >= 0 ? t0 + static_cast<double>(p.before[l]) * dt : tLast - dt;
-    if (p.hit[l] >= 0 || p.steps[l] > 0) frontFn_(s, frame_, front_, ray, std::max(t0, from), t1, acc);
+    const double from = grid.at(p.hit[l] >= 0 ? p.before[l] : grid.n);
+    if (p.hit[l] >= 0 || p.steps[l] > 0) st_->frontFn(s, st_->frame, st_->front, ray, std::max(t0, from), t1, acc);
     return {acc.r, acc.g, acc.b, acc.a};
   }
   const bool max = mode == RenderMode::Mip;
   float best = p.extreme[l];
   bool found = p.found[l] != 0;
-  if (t1 - (t0 + static_cast<double>(p.steps[l] - 1) * dt) > 1e-9 * dt) { // the sample at t1
+  if (grid.tail) { // the sample at t1
     const float v = bound_->valueAt(params_.interpolation, ray.at(t1));
     if (max ? v > best : v < best) {
       best = v;

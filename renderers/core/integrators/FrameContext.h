@@ -1,0 +1,115 @@
+#pragma once
+// What the integrators share: the ray's accumulated colour, the frame's and each side's
+// prepared data (derived volumes, per-step tables, shading), the segment function type the
+// ray caster picks once per side, and the gradient and shading steps every shaded mode takes.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/BrickGrid.h"
+#include "core/BrickedVolume.h"
+#include "core/GradientVolume.h"
+#include "core/Ray.h"
+#include "core/RenderParams.h"
+#include "core/Sampler.h"
+#include "core/Shading.h"
+
+namespace voxlab::core {
+
+struct Accum {
+  float r = 0, g = 0, b = 0, a = 0; // premultiplied
+  void under(float cr, float cg, float cb, float ca) { // add a premultiplied colour behind
+    const float w = 1.0f - a;
+    r += w * cr;
+    g += w * cg;
+    b += w * cb;
+    a += w * ca;
+  }
+};
+
+struct FrameContext {
+  const GradientVolume* gradients = nullptr;
+  const BrickGrid* bricks = nullptr;
+  Mat3 normalFromIndex;
+  float normalFromIndexF[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}; // the same in float, for the sample loop
+  void setNormalFromIndex(const Mat3& m) {
+    normalFromIndex = m;
+    for (int i = 0; i < 9; ++i) normalFromIndexF[i] = static_cast<float>(m.m[i]);
+  }
+  double step = 1.0;
+  double unitDistance = 1.0;
+  bool opacityCorrection = true;
+  // Towards the light: VTK's default light is a directional headlight, so one direction for
+  // the frame, the camera axis reversed (the view direction is taken as the same, H = L).
+  float toLight[3] = {0, 0, 1};
+  Vec3 sliceCenter;     // world: the volume centre
+  Vec3 sliceNormal;     // world: the view direction
+  int dims[3] = {1, 1, 1};
+};
+
+struct SideContext {
+  const SideParams* params = nullptr;
+  TransferTable stepTable;           // opacity per sample step
+  std::vector<std::uint8_t> visible; // per brick: can this side see anything in it
+  std::vector<std::uint8_t> fineVisible; // the same per 4^3-cell block of BrickGrid's fine level
+  bool skip = false;
+  // The opacity at which this side's rays stop: the plan's earlyTermination decides whether
+  // there is one (otherwise above any opacity a ray can reach).
+  float terminationAlpha = 2.0f;
+  float maxGradient = 0.0f;
+  std::vector<float> levoyStepAlpha; // opacity-per-unit -> opacity-per-step, 0..1 in kLevoyLut
+  HeadlightShader shader;            // set up only when the side shades
+  static constexpr int kLevoyLut = 1024;
+  // stepTable as planes for the SIMD kernels (one gather per channel).
+  std::vector<float> planeR, planeG, planeB, planeA;
+};
+
+using SegmentFn = void (*)(const void* sampler, const FrameContext&, const SideContext&,
+                           const Ray&, double t0, double t1, Accum&);
+
+
+namespace detail {
+
+// Trilinearly interpolated gradients for every filter but nearest (the cubic filters too: the
+// accuracy study varies the gradient estimator separately).
+template <class S>
+[[gnu::always_inline]] inline Gradient gradientAt(const GradientVolume& g, const S&, const Cell& c) {
+  return g.sampleCell(c);
+}
+template <typename T>
+[[gnu::always_inline]] inline Gradient gradientAt(const GradientVolume& g, const NearestSampler<T>&, const Cell& c) {
+  return g.at(c.i, c.j, c.k);
+}
+
+template <class S, bool Shade>
+[[gnu::always_inline]] inline Rgb shaded(const S& s, const FrameContext& f, const SideContext& sc,
+                                         const Ray& ray, const Cell& cell, Rgb c) {
+  if constexpr (Shade) {
+    const Gradient gi = gradientAt(*f.gradients, s, cell);
+    const float* m = f.normalFromIndexF;
+    const float n[3] = {m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, m[3] * gi.x + m[4] * gi.y + m[5] * gi.z,
+                        m[6] * gi.x + m[7] * gi.y + m[8] * gi.z};
+    (void)ray;
+    return sc.shader.shade(n, f.toLight, c); // directional headlight along the camera axis
+  } else {
+    (void)s, (void)f, (void)sc, (void)ray, (void)cell;
+    return c;
+  }
+}
+
+template <class S> float worldGradient(const S& s, const FrameContext& f, const Cell& cell) {
+  const Gradient gi = gradientAt(*f.gradients, s, cell);
+  const float* m = f.normalFromIndexF;
+  const float x = m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, y = m[3] * gi.x + m[4] * gi.y + m[5] * gi.z;
+  const float z = m[6] * gi.x + m[7] * gi.y + m[8] * gi.z;
+  return std::sqrt(x * x + y * y + z * z);
+}
+
+// Samplers whose cells the projections test against the fine block ranges first.
+template <class S> struct IsBricked : std::false_type {};
+template <typename T> struct IsBricked<BrickedSampler<T>> : std::true_type {};
+
+} // namespace detail
+
+} // namespace voxlab::core
