@@ -1,8 +1,8 @@
 #pragma once
 // The machine's ceiling for our sampler, measured in the same run as a benchmark: dense rays
 // through a generated 16-bit volume in the ray caster's bricked layout, one core, nothing but
-// trilinear interpolation (no classification, no compositing, no empty space). `voxlab bench
-// speed` reports our frames' cost per sample as a share of it.
+// trilinear interpolation by the SIMD packet kernels (no classification, no compositing, no
+// empty space). `voxlab bench speed` reports our frames' cost per sample as a share of it.
 #include <string>
 
 namespace voxlab::core {
