@@ -42,6 +42,25 @@ void BrickGrid::ranges(const VolumeView<T>& v, int& nbx, int& nby, int& nbz, std
 template <typename T> void BrickGrid::build(const VolumeView<T>& v) {
   ranges<T, kBrick>(v, bx_, by_, bz_, lo_, hi_);
   ranges<T, kFine>(v, fx_, fy_, fz_, fineLo_, fineHi_);
+  buildMacro();
+}
+
+// Each macro block's range is that of its 4^3 bricks (bricks share their border voxels, so
+// the union bounds every cell of the block).
+void BrickGrid::buildMacro() {
+  constexpr int r = kMacro / kBrick;
+  mx_ = (bx_ + r - 1) / r;
+  my_ = (by_ + r - 1) / r;
+  mz_ = (bz_ + r - 1) / r;
+  macroLo_.assign(static_cast<std::size_t>(mx_) * my_ * mz_, std::numeric_limits<float>::infinity());
+  macroHi_.assign(macroLo_.size(), -std::numeric_limits<float>::infinity());
+  for (int k = 0; k < bz_; ++k)
+    for (int j = 0; j < by_; ++j)
+      for (int i = 0; i < bx_; ++i) {
+        const std::size_t b = index(i, j, k), m = (static_cast<std::size_t>(k / r) * my_ + j / r) * mx_ + i / r;
+        macroLo_[m] = std::min(macroLo_[m], lo_[b]); // NaN-only bricks (inf, -inf) change nothing
+        macroHi_[m] = std::max(macroHi_[m], hi_[b]);
+      }
 }
 
 template void BrickGrid::build<std::uint8_t>(const VolumeView<std::uint8_t>&);

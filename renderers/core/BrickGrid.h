@@ -16,7 +16,9 @@ public:
   template <typename T> void build(const VolumeView<T>& v);
 
   bool empty() const { return lo_.empty(); }
-  std::size_t bytes() const { return (lo_.size() + hi_.size() + fineLo_.size() + fineHi_.size()) * sizeof(float); }
+  std::size_t bytes() const {
+    return (lo_.size() + hi_.size() + fineLo_.size() + fineHi_.size() + macroLo_.size() + macroHi_.size()) * sizeof(float);
+  }
   int bx() const { return bx_; }
   int by() const { return by_; }
   int bz() const { return bz_; }
@@ -40,6 +42,15 @@ public:
   const float* maxima() const { return hi_.data(); }
   const float* fineMinima() const { return fineLo_.data(); }
   const float* fineMaxima() const { return fineHi_.data(); }
+  // A coarser level of kMacro^3-cell blocks (4^3 bricks) for long jumps through empty space.
+  static constexpr int kMacro = 32;
+  std::size_t macroCount() const { return macroLo_.size(); }
+  float macroMinimum(std::size_t b) const { return macroLo_[b]; }
+  float macroMaximum(std::size_t b) const { return macroHi_[b]; }
+  const float* macroMinima() const { return macroLo_.data(); }
+  const float* macroMaxima() const { return macroHi_.data(); }
+  int macroX() const { return mx_; }
+  int macroY() const { return my_; }
   int fineX() const { return fx_; }
   int fineY() const { return fy_; }
   float fineMinimum(std::size_t b) const { return fineLo_[b]; }
@@ -55,8 +66,9 @@ private:
   template <typename T, int B>
   static void ranges(const VolumeView<T>& v, int& nx, int& ny, int& nz, std::vector<float>& lo,
                      std::vector<float>& hi);
-  std::vector<float> lo_, hi_, fineLo_, fineHi_;
-  int bx_ = 0, by_ = 0, bz_ = 0, fx_ = 0, fy_ = 0, fz_ = 0;
+  void buildMacro();
+  std::vector<float> lo_, hi_, fineLo_, fineHi_, macroLo_, macroHi_;
+  int bx_ = 0, by_ = 0, bz_ = 0, fx_ = 0, fy_ = 0, fz_ = 0, mx_ = 0, my_ = 0, mz_ = 0;
 };
 
 } // namespace voxlab::core

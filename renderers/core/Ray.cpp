@@ -67,6 +67,57 @@ Ray subpixelRay(const FrameGeometry& g, double px, double py, const int dims[3],
   return r;
 }
 
+PixelRays::PixelRays(const FrameGeometry& g, const int dims[3]) : g_(g) {
+  for (int a = 0; a < 3; ++a) dims_[a] = dims[a];
+  const double* I = g.indexFromWorld.m;
+  affine_ = I[12] == 0.0 && I[13] == 0.0 && I[14] == 0.0 && I[15] == 1.0;
+  // NDC of pixel (px, py)'s centre: nx = ax + px * bx, ny = ay + py * by.
+  const double bx = 2.0 / g.viewportWidth, ax = 2.0 * (g.originX + 0.5) / g.viewportWidth - 1.0;
+  const double by = 2.0 / g.viewportHeight, ay = 2.0 * (g.originY + 0.5) / g.viewportHeight - 1.0;
+  const double* M = g.worldFromNdc.m;
+  for (Plane* plane : {&near_, &far_}) {
+    const double nz = plane == &near_ ? -1.0 : 1.0;
+    double world[3][4]; // base, d/dpx, d/dpy of the homogeneous world point
+    for (int r = 0; r < 4; ++r) {
+      world[0][r] = M[r * 4] * ax + M[r * 4 + 1] * ay + M[r * 4 + 2] * nz + M[r * 4 + 3];
+      world[1][r] = M[r * 4] * bx;
+      world[2][r] = M[r * 4 + 1] * by;
+    }
+    double* out[3] = {plane->base, plane->dx, plane->dy};
+    for (int k = 0; k < 3; ++k) {
+      for (int r = 0; r < 4; ++r) out[k][r] = world[k][r];
+      for (int r = 0; r < 3; ++r) // index = I (x, y, z, w) with the same w when I is affine
+        out[k][4 + r] = I[r * 4] * world[k][0] + I[r * 4 + 1] * world[k][1] + I[r * 4 + 2] * world[k][2] +
+                        I[r * 4 + 3] * world[k][3];
+    }
+  }
+}
+
+Ray PixelRays::at(int px, int py, double maxDistance) const {
+  if (!affine_) return pixelRay(g_, px, py, dims_, maxDistance);
+  auto point = [&](const Plane& p, Vec3& world, Vec3& index) {
+    double h[7];
+    for (int i = 0; i < 7; ++i) h[i] = p.base[i] + px * p.dx[i] + py * p.dy[i];
+    const double w = 1.0 / h[3];
+    world = {h[0] * w, h[1] * w, h[2] * w};
+    index = {h[4] * w, h[5] * w, h[6] * w};
+  };
+  Vec3 nearW, nearI, farW, farI;
+  point(near_, nearW, nearI);
+  point(far_, farW, farI);
+  Ray r;
+  const Vec3 dW = farW - nearW;
+  const double len = length(dW);
+  if (!(len > 0.0) || !std::isfinite(len)) return r; // empty
+  const double inv = 1.0 / len;
+  r.worldOrigin = nearW;
+  r.worldDirection = dW * inv;
+  r.origin = nearI;
+  r.direction = (farI - nearI) * inv;
+  clipToBox(r, dims_, 0.0, std::min(len, maxDistance));
+  return r;
+}
+
 PlaneSplit splitAtPlane(const Ray& ray, const CutPlane& plane) {
   PlaneSplit out;
   if (!ray.hit()) return out;

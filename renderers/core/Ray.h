@@ -51,6 +51,26 @@ struct PlaneSplit {
 };
 PlaneSplit splitAtPlane(const Ray& ray, const CutPlane& plane);
 
+// pixelRay for every pixel of one frame, set up once: the near and far points' homogeneous
+// world and index coordinates are linear in the pixel, so a ray costs two divides, a square
+// root and the box clip instead of four 4x4 transforms. The same rays as pixelRay up to
+// rounding; both the packet and the scalar path of the ray caster use it.
+class PixelRays {
+public:
+  PixelRays() = default;
+  PixelRays(const FrameGeometry& g, const int dims[3]);
+  Ray at(int px, int py, double maxDistance = INFINITY) const;
+
+private:
+  struct Plane { // homogeneous world (x, y, z, w) and index (x, y, z) of a pixel's point
+    double base[7], dx[7], dy[7];
+  };
+  Plane near_{}, far_{};
+  FrameGeometry g_;
+  int dims_[3] = {1, 1, 1};
+  bool affine_ = false; // indexFromWorld has no projective part (else: pixelRay)
+};
+
 // The same through any point of the image: (px + 0.5, py + 0.5) is pixel (px, py)'s centre.
 Ray subpixelRay(const FrameGeometry& g, double px, double py, const int dims[3],
                 double maxDistance = INFINITY);

@@ -182,10 +182,35 @@ void RayCaster::prepareSide(bool back) {
       ctx.levoyStepAlpha[static_cast<std::size_t>(i)] = a >= 1.0 ? 1.0f : static_cast<float>(1.0 - std::pow(1.0 - a, e));
     }
   }
-  ctx.visible.clear();
   if (!ctx.skip || p.mode == RenderMode::Mip || p.mode == RenderMode::MinIp) {
-    return; // projections test the brick range against the running extreme instead
+    ctx.visible.clear(); // projections test the brick range against the running extreme instead
+    ctx.visibilityKey = 0;
+    return;
   }
+  // The tables depend on the bricks, the mode's parameters and which transfer entries are
+  // visible: rebuilt only when one of those changes (millions of blocks on a CT).
+  std::uint64_t key = 1469598103934665603ull;
+  auto mix = [&key](const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) key = (key ^ b[i]) * 1099511628211ull;
+  };
+  mix(&brickBuilds_, sizeof brickBuilds_);
+  mix(&p.mode, sizeof p.mode);
+  if (p.mode == RenderMode::Isosurface) mix(&p.iso.value, sizeof p.iso.value);
+  if (p.mode == RenderMode::Levoy) {
+    const float l[3] = {p.levoy.baseIntensity, p.levoy.radius, p.levoy.color.a};
+    mix(l, sizeof l);
+  }
+  if (p.mode == RenderMode::Composite) {
+    const double range[2] = {ctx.stepTable.lo(), ctx.stepTable.hi()};
+    mix(range, sizeof range);
+    for (const Rgba& e : entries) {
+      const unsigned char seen = e.a > 0.0f ? 1 : 0;
+      mix(&seen, 1);
+    }
+  }
+  if (key == ctx.visibilityKey && !ctx.visible.empty()) return;
+  ctx.visibilityKey = key;
   auto canSee = [&](float lo, float hi) {
     switch (p.mode) {
     case RenderMode::Composite: return ctx.stepTable.anyOpacity(lo, hi);
@@ -204,9 +229,12 @@ void RayCaster::prepareSide(bool back) {
   for (std::size_t b = 0; b < st_->bricks.fineCount(); ++b) {
     ctx.fineVisible[b] = canSee(st_->bricks.fineMinimum(b), st_->bricks.fineMaximum(b)) ? 1 : 0;
   }
+  ctx.macroVisible.resize(st_->bricks.macroCount());
+  for (std::size_t b = 0; b < st_->bricks.macroCount(); ++b) {
+    ctx.macroVisible[b] = canSee(st_->bricks.macroMinimum(b), st_->bricks.macroMaximum(b)) ? 1 : 0;
+  }
   // Three spare bytes: the SIMD kernels read a flag as a 4-byte gather.
-  ctx.visible.resize(ctx.visible.size() + 3, 0);
-  ctx.fineVisible.resize(ctx.fineVisible.size() + 3, 0);
+  for (auto* flags : {&ctx.visible, &ctx.fineVisible, &ctx.macroVisible}) flags->resize(flags->size() + 3, 0);
 }
 
 void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometry) {
@@ -231,6 +259,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   if (plan_.brickGrid && !bricksValid_) {
     bound_->buildBricks(st_->bricks);
     bricksValid_ = true;
+    ++brickBuilds_;
   }
   st_->frame = FrameContext{};
   st_->frame.gradients = gradientsValid_ ? &st_->gradients : nullptr;
@@ -246,6 +275,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   st_->frame.sliceNormal = centre.worldDirection;
   for (int a = 0; a < 3; ++a) st_->frame.toLight[a] = static_cast<float>(-centre.worldDirection[a]);
   st_->frame.sliceCenter = geometry.worldCenter;
+  st_->rays = PixelRays(geometry, bound_->dims);
   prepareSide(false);
   st_->frontFn = bound_->segment(params_.front.mode, params_.interpolation, plan_.front.shading);
   if (plan_.cutPlane) {
@@ -256,7 +286,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
 }
 
 Ray RayCaster::pixel(int px, int py) const {
-  return pixelRay(geometry_, px, py, bound_ ? bound_->dims : st_->frame.dims);
+  return bound_ ? st_->rays.at(px, py) : pixelRay(geometry_, px, py, st_->frame.dims);
 }
 
 Rgba RayCaster::castRay(const Ray& ray) const {
@@ -312,7 +342,7 @@ std::size_t RayCaster::derivedBytes() const {
   std::size_t n = bound_ ? bound_->brickedBytes() : 0;
   if (gradientsValid_) n += st_->gradients.bytes();
   if (bricksValid_) n += st_->bricks.bytes();
-  for (const SideContext* c : {&st_->front, &st_->back}) n += c->visible.size() + c->fineVisible.size();
+  for (const SideContext* c : {&st_->front, &st_->back}) n += c->visible.size() + c->fineVisible.size() + c->macroVisible.size();
   return n;
 }
 
@@ -326,7 +356,7 @@ void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, 
     std::uint8_t* row = image + (static_cast<std::size_t>(y) * stride) * 4;
     for (int x = x0; x < x1; ++x) {
       const double limit = depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
-      Ray ray = pixelRay(geometry_, x, y, bound_ ? bound_->dims : st_->frame.dims, limit);
+      Ray ray = bound_ ? st_->rays.at(x, y, limit) : Ray{};
       if (params_.jitter) ray.sampleOffset = pixelJitter(x + geometry_.originX, y + geometry_.originY);
       const Rgba c = castRay(ray);
       if (stats && ray.hit()) {

@@ -20,6 +20,9 @@ namespace voxlab::core {
 namespace kernels {
 struct RayPacket;
 } // namespace kernels
+namespace detail {
+struct MidpointGrid;
+} // namespace detail
 
 class RayCaster {
 public:
@@ -92,6 +95,7 @@ private:
   bool preparePackets();
   void renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride, RenderStats* stats) const;
   Rgba finishLane(const Ray& ray, kernels::RayPacket& packet, int lane, RenderStats* stats) const;
+  bool tailVisible(const Ray& ray, const detail::MidpointGrid& grid) const;
 
   std::unique_ptr<Bound> bound_;
   ScalarKind kind_ = ScalarKind::UInt8;
@@ -103,6 +107,7 @@ private:
   std::uint64_t gradientVersion_ = 0, brickVersion_ = 0, version_ = 0;
   bool gradientsValid_ = false, bricksValid_ = false;
   int gradientBuilds_ = 0;
+  std::uint64_t brickBuilds_ = 0;
   Mat3 levoyMaxMatrix_;
   float levoyMax_ = 0.0f;
   bool levoyMaxValid_ = false;

@@ -39,6 +39,7 @@ struct RayCaster::Derived {
   SideContext front, back;
   SegmentFn frontFn = nullptr, backFn = nullptr;
   kernels::KernelFrame kernel; // the packet kernels' view of the front side
+  PixelRays rays;              // the frame's pixel rays
 };
 
 // A fixed offset in [0, 1) per viewport pixel (an integer hash), so jittered images do not

@@ -38,13 +38,17 @@ bool RayCaster::preparePackets() {
     k.blocks.coarseY = st_->bricks.by();
     k.blocks.fineX = st_->bricks.fineX();
     k.blocks.fineY = st_->bricks.fineY();
+    k.blocks.macroX = st_->bricks.macroX();
+    k.blocks.macroY = st_->bricks.macroY();
     if (isProjection(side.mode)) {
       const bool max = side.mode == RenderMode::Mip;
       k.blocks.coarseBound = max ? st_->bricks.maxima() : st_->bricks.minima();
       k.blocks.fineBound = max ? st_->bricks.fineMaxima() : st_->bricks.fineMinima();
+      k.blocks.macroBound = max ? st_->bricks.macroMaxima() : st_->bricks.macroMinima();
     } else {
       k.blocks.coarseVisible = st_->front.visible.data();
       k.blocks.fineVisible = st_->front.fineVisible.data();
+      k.blocks.macroVisible = st_->front.macroVisible.data();
     }
   }
   const TransferTable& t = st_->front.stepTable;
@@ -90,7 +94,7 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
         packet.extreme[l] = mode == RenderMode::MinIp ? INFINITY : -INFINITY;
         if (x >= x1 || y >= y1) continue;
         const double limit = depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
-        ray = pixelRay(geometry_, x, y, bound_->dims, limit);
+        ray = st_->rays.at(x, y, limit);
         if (params_.jitter) ray.sampleOffset = pixelJitter(x + geometry_.originX, y + geometry_.originY);
         if (!ray.hit()) continue;
         // Sample k < steps at o + k d: compositing on the midpoint grid, the projections and
@@ -137,6 +141,17 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
   }
 }
 
+bool RayCaster::tailVisible(const Ray& ray, const detail::MidpointGrid& grid) const {
+  const SideContext& side = st_->front;
+  if (!side.skip || side.fineVisible.empty()) return true;
+  const Vec3 q = ray.at(grid.at(grid.n));
+  Cell c;
+  cellOf(q.x, bound_->dims[0], c.i, c.fx);
+  cellOf(q.y, bound_->dims[1], c.j, c.fy);
+  cellOf(q.z, bound_->dims[2], c.k, c.fz);
+  return side.fineVisible[st_->bricks.fineIndex(c.i, c.j, c.k)] != 0;
+}
+
 Rgba RayCaster::finishLane(const Ray& ray, kernels::RayPacket& p, int l, RenderStats* stats) const {
   const RenderMode mode = params_.front.mode;
   const double dt = params_.step, t0 = ray.tNear, t1 = ray.tFar;
@@ -149,8 +164,11 @@ Rgba RayCaster::finishLane(const Ray& ray, kernels::RayPacket& p, int l, RenderS
       stats->samplesStepped += static_cast<std::uint64_t>(grid.count());
     }
     acc = {p.r[l], p.g[l], p.b[l], p.a[l]};
-    // The shorter last interval, if any, through the scalar integrator (it samples only that).
-    if (acc.a < st_->front.terminationAlpha && grid.tail) st_->frontFn(s, st_->frame, st_->front, ray, grid.tailStart(), t1, acc);
+    // The shorter last interval, if any, through the scalar integrator (it samples only that),
+    // unless its sample lies in a block this side cannot see.
+    if (acc.a < st_->front.terminationAlpha && grid.tail && tailVisible(ray, grid)) {
+      st_->frontFn(s, st_->frame, st_->front, ray, grid.tailStart(), t1, acc);
+    }
     return {acc.r, acc.g, acc.b, acc.a};
   }
   const detail::EndpointGrid grid(t0, t1, dt);

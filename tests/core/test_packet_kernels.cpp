@@ -160,7 +160,11 @@ TEST_CASE("frame statistics follow the render plan", "[core][packets]") {
     CHECK(skipping.rays == scalar.rays); // every ray that hits the volume, counted once
     CHECK(skipping.rays > static_cast<std::uint64_t>(kW * kH / 2));
     CHECK(skipping.samplesStepped == plain.samplesStepped);
-    CHECK(skipping.samplesInterpolated + skipping.samplesSkipped <= skipping.samplesStepped);
+    // Every sample is skipped, interpolated or left after the ray ended; the projections'
+    // seeding pass interpolates at most every eighth sample once more.
+    const bool projection = c.mode == RenderMode::Mip || c.mode == RenderMode::MinIp;
+    const std::uint64_t reread = projection ? skipping.samplesStepped / 8 + skipping.rays : 0;
+    CHECK(skipping.samplesInterpolated + skipping.samplesSkipped <= skipping.samplesStepped + reread);
     CHECK(skipping.samplesContributing <= skipping.samplesInterpolated);
     CHECK(skipping.samplesContributing > 0);
     // Skipping changes what is interpolated, never the image.

@@ -53,6 +53,8 @@ struct SideContext {
   TransferTable stepTable;           // opacity per sample step
   std::vector<std::uint8_t> visible; // per brick: can this side see anything in it
   std::vector<std::uint8_t> fineVisible; // the same per 4^3-cell block of BrickGrid's fine level
+  std::vector<std::uint8_t> macroVisible; // and per 32^3-cell block of its macro level
+  std::uint64_t visibilityKey = 0;        // what the three tables were built for
   bool skip = false;
   // The opacity at which this side's rays stop: the plan's earlyTermination decides whether
   // there is one (otherwise above any opacity a ray can reach).

@@ -35,19 +35,16 @@ template <typename T, bool Shade> void composite(const KernelFrame& f, RayPacket
     rays.at(hn::Set(df, static_cast<float>(k)));
     const Cells c = locate(df, di, f.volume, rays);
     MF look = active;
-    if (bt.coarseVisible) {
-      const MF coarse = hn::And(active, gatherFlag(df, di, bt.coarseVisible, blockIndex<kCoarseShift>(di, c, bt.coarseX, bt.coarseY)));
-      if (hn::AllFalse(df, coarse)) {
-        k += jumpSteps(df, di, exit, rays, c, active, k, st.samplesSkipped);
+    if (bt.fineVisible) {
+      look = hn::And(active, gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY)));
+      if (hn::AllFalse(df, look)) {
+        k += jumpInvisible(df, di, bt, exit, rays, c, active, k, st.samplesSkipped,
+                           [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.coarseVisible, i); },
+                           [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.macroVisible, i); });
         st.samplesSkipped += count(df, active);
         continue;
       }
-      look = hn::And(coarse, gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY)));
       st.samplesSkipped += count(df, hn::AndNot(look, active));
-      if (hn::AllFalse(df, look)) {
-        ++k;
-        continue;
-      }
     }
     const VI offset = cellOffset(di, f.volume, c);
     const VF v = trilinear<T>(df, di, f.volume.data, offset, c);

@@ -56,7 +56,10 @@ template <typename T> void iso(const KernelFrame& f, RayPacket& p) {
       const MF still = hn::AndNot(found, active);
       const MF holds = hn::And(still, gatherFlag(df, di, bt.coarseVisible, blockIndex<kCoarseShift>(di, c, bt.coarseX, bt.coarseY)));
       if (!hn::AllFalse(df, still) && hn::AllFalse(df, holds)) {
-        k += jumpSteps(df, di, exit, rays, c, still, k, st.samplesSkipped);
+        const bool macroEmpty = hn::AllFalse(
+            df, hn::And(still, gatherFlag(df, di, bt.macroVisible, blockIndex<kMacroShift>(di, c, bt.macroX, bt.macroY))));
+        k += macroEmpty ? jumpSteps<kMacroShift>(df, di, exit, rays, c, still, k, st.samplesSkipped)
+                        : jumpSteps<kCoarseShift>(df, di, exit, rays, c, still, k, st.samplesSkipped);
         continue;
       }
     }

@@ -30,8 +30,12 @@ struct BlockTables {
   const std::uint8_t* fineVisible = nullptr;   // per 4^3-cell block
   const float* coarseBound = nullptr; // projections: the brick's maximum (MIP) or minimum (MinIP)
   const float* fineBound = nullptr;
+  // A macro level of 32^3-cell blocks, looked at only where a brick is empty, for long jumps.
+  const std::uint8_t* macroVisible = nullptr;
+  const float* macroBound = nullptr;
   std::int32_t coarseX = 1, coarseY = 1; // bricks per row / per slice row count
   std::int32_t fineX = 1, fineY = 1;
+  std::int32_t macroX = 1, macroY = 1;
 };
 
 // Bricked gradients as GradientVolume stores them: four packed bytes per voxel, same bricks.

@@ -1,8 +1,8 @@
 // Maximum (and minimum) intensity projection, one ray per lane: the packet form of
-// projectionSegment (Integrators.h) for trilinear samples of the bricked copy. A trilinear
-// value never leaves its block's range, so a lane whose block cannot beat its running extreme
-// is not interpolated, and when no active lane's brick can, the packet jumps to the nearest
-// brick face. Never terminates early.
+// projectionSegment (integrators/Projection.h) for trilinear samples of the bricked copy. A
+// trilinear value never leaves its block's range, so a lane whose block cannot beat its
+// running extreme is not interpolated, and when no active lane's brick can, the packet jumps
+// to the nearest brick face. Never terminates early.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "core/kernels/ProjectionKernel.cpp"
 #include "hwy/foreach_target.h" // IWYU pragma: keep
@@ -27,35 +27,45 @@ template <typename T, bool Max> void project(const KernelFrame& f, RayPacket& p)
   std::int32_t kEnd = 0;
   maxSteps(di, rays, kEnd);
   RenderStats& st = p.stats;
-  for (std::int32_t k = 0; k < kEnd;) {
-    const MF active = hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps));
-    rays.at(hn::Set(df, static_cast<float>(k)));
-    const Cells c = locate(df, di, f.volume, rays);
-    MF look = active;
-    if (bt.coarseBound) {
-      const VF coarse = hn::GatherIndex(df, bt.coarseBound, blockIndex<kCoarseShift>(di, c, bt.coarseX, bt.coarseY));
-      const MF canWin = hn::And(active, beats(coarse, best));
-      if (hn::AllFalse(df, canWin)) {
-        k += jumpSteps(df, di, exit, rays, c, active, k, st.samplesSkipped);
-        st.samplesSkipped += count(df, active);
-        continue;
+  // Two passes over the same samples. The first takes every kSeedStride-th sample (where its
+  // block can still win) to find a running extreme close to the final one early; the second
+  // takes them all, and skips every block that cannot beat what the first found. The first's
+  // samples are samples of the second, so the extreme is the same as a single pass's; its
+  // interpolations are counted, its skipped samples are not (the second pass counts each
+  // sample's fate once).
+  constexpr std::int32_t kSeedStride = 8;
+  auto march = [&](std::int32_t stride, bool seeding) HWY_ATTR __attribute__((always_inline)) {
+    std::uint64_t ignored = 0;
+    std::uint64_t& skipped = seeding ? ignored : st.samplesSkipped;
+    for (std::int32_t k = 0; k < kEnd;) {
+      const MF active = hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps));
+      rays.at(hn::Set(df, static_cast<float>(k)));
+      const Cells c = locate(df, di, f.volume, rays);
+      MF look = active;
+      if (bt.fineBound) {
+        look = hn::And(active, beats(hn::GatherIndex(df, bt.fineBound, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY)), best));
+        if (hn::AllFalse(df, look)) {
+          const std::int32_t jump =
+              jumpInvisible(df, di, bt, exit, rays, c, active, k, skipped,
+                            [&](VI i) HWY_ATTR { return beats(hn::GatherIndex(df, bt.coarseBound, i), best); },
+                            [&](VI i) HWY_ATTR { return beats(hn::GatherIndex(df, bt.macroBound, i), best); });
+          k += seeding ? stride * std::max<std::int32_t>(1, jump / stride) : jump;
+          skipped += count(df, active);
+          continue;
+        }
+        skipped += count(df, hn::AndNot(look, active));
       }
-      const VF fine = hn::GatherIndex(df, bt.fineBound, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY));
-      look = hn::And(canWin, beats(fine, best));
-      st.samplesSkipped += count(df, hn::AndNot(look, active));
-      if (hn::AllFalse(df, look)) {
-        ++k;
-        continue;
-      }
+      const VF v = trilinear<T>(df, di, f.volume.data, cellOffset(di, f.volume, c), c);
+      st.samplesInterpolated += count(df, look);
+      const MF wins = hn::And(look, beats(v, best));
+      if (!seeding) st.samplesContributing += count(df, wins);
+      best = hn::IfThenElse(wins, v, best);
+      found = hn::Or(found, wins);
+      k += stride;
     }
-    const VF v = trilinear<T>(df, di, f.volume.data, cellOffset(di, f.volume, c), c);
-    st.samplesInterpolated += count(df, look);
-    const MF wins = hn::And(look, beats(v, best));
-    st.samplesContributing += count(df, wins);
-    best = hn::IfThenElse(wins, v, best);
-    found = hn::Or(found, wins);
-    ++k;
-  }
+  };
+  if (bt.fineBound) march(kSeedStride, true);
+  march(1, false);
   hn::Store(best, df, p.extreme);
   hn::Store(hn::IfThenElseZero(hn::RebindMask(di, found), hn::Set(di, 1)), di, p.found);
 }

@@ -32,7 +32,7 @@ using MF = hn::Mask<DF>;
 // BrickedVolume's storage: 16^3 cells per brick stored as 17^3 voxels. The block tables' coarse
 // level (BrickGrid) has 8^3-cell bricks and its fine level 4^3-cell blocks.
 constexpr int kStorageShift = 4, kEdge = (1 << kStorageShift) + 1, kBrickVoxels = kEdge * kEdge * kEdge;
-constexpr int kCoarseShift = 3, kFineShift = 2;
+constexpr int kCoarseShift = 3, kFineShift = 2, kMacroShift = 5;
 
 struct Cells {
   VI i, j, k;
@@ -204,7 +204,7 @@ HWY_INLINE VI transferIndex(DF df, DI di, const TransferLanes& t, VF v) {
   return hn::ConvertTo(di, hn::Add(x, hn::Set(df, 0.5f)));
 }
 
-// Steps from each lane's sample to the face of its coarse brick (8 cells) along the ray.
+// Steps from each lane's sample to the face of its block (2^Shift cells) along the ray.
 struct BrickExit {
   VF invDx, invDy, invDz; // 1 / step per axis; 0 where the ray does not move on it
   hn::Mask<DF> posX, posY, posZ, moveX, moveY, moveZ;
@@ -216,11 +216,11 @@ struct BrickExit {
     invDy = hn::IfThenElseZero(moveY, hn::Div(one, hn::IfThenElse(moveY, r.dy, one)));
     invDz = hn::IfThenElseZero(moveZ, hn::Div(one, hn::IfThenElse(moveZ, r.dz, one)));
   }
-  HWY_INLINE VF steps(DF df, DI di, const Rays& r, const Cells& c) const {
+  template <int Shift> HWY_INLINE VF steps(DF df, DI di, const Rays& r, const Cells& c) const {
     const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
     auto axis = [&](VI cell, VF p, hn::Mask<DF> pos, hn::Mask<DF> move, VF inv) HWY_ATTR {
-      const VI brick = hn::ShiftRight<kCoarseShift>(cell);
-      const VI face = hn::ShiftLeft<kCoarseShift>(hn::Add(brick, hn::IfThenElseZero(hn::RebindMask(di, pos), hn::Set(di, 1))));
+      const VI brick = hn::ShiftRight<Shift>(cell);
+      const VI face = hn::ShiftLeft<Shift>(hn::Add(brick, hn::IfThenElseZero(hn::RebindMask(di, pos), hn::Set(di, 1))));
       const VF t = hn::Mul(hn::Sub(hn::ConvertTo(df, face), p), inv);
       return hn::IfThenElse(move, hn::Max(t, hn::Zero(df)), inf);
     };
@@ -229,12 +229,13 @@ struct BrickExit {
   }
 };
 
-// How far all lanes may jump: every active lane stays within its brick for the samples it
-// skips (at least one step), and how many samples of active lanes that skips.
+// How far all lanes may jump: every active lane stays within its block of 2^Shift cells for
+// the samples it skips (at least one step), and how many samples of active lanes that skips.
+template <int Shift>
 HWY_INLINE std::int32_t jumpSteps(DF df, DI di, const BrickExit& exit, const Rays& r, const Cells& c, MF active,
                                   std::int32_t k, std::uint64_t& skipped) {
   const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
-  const VF s = hn::IfThenElse(active, exit.steps(df, di, r, c), inf);
+  const VF s = hn::IfThenElse(active, exit.template steps<Shift>(df, di, r, c), inf);
   const float m = hn::GetLane(hn::MinOfLanes(df, s));
   const std::int32_t jump = m >= 1.0f ? (m < 1e6f ? static_cast<std::int32_t>(m) : 1000000) : 1;
   if (jump > 1) { // samples k+1 .. k+jump-1 of the active lanes that still have them
@@ -243,6 +244,23 @@ HWY_INLINE std::int32_t jumpSteps(DF df, DI di, const BrickExit& exit, const Ray
     skipped += static_cast<std::uint64_t>(hn::GetLane(hn::SumOfLanes(di, n)));
   }
   return jump;
+}
+
+// Where no active lane can see its 4^3 block: the widest empty block around them decides the
+// jump: to the nearest macro block face when no lane's 32^3 block can be seen, else to the
+// nearest brick face when no lane's brick can, else to the nearest 4^3 block face. `coarse`
+// and `macro` tell per lane whether its brick / macro block can be seen (from an index).
+template <class Coarse, class Macro>
+HWY_INLINE std::int32_t jumpInvisible(DF df, DI di, const BlockTables& bt, const BrickExit& exit, const Rays& r,
+                                      const Cells& c, MF active, std::int32_t k, std::uint64_t& skipped,
+                                      Coarse&& coarse, Macro&& macro) {
+  if (!hn::AllFalse(df, hn::And(active, coarse(blockIndex<kCoarseShift>(di, c, bt.coarseX, bt.coarseY))))) {
+    return jumpSteps<kFineShift>(df, di, exit, r, c, active, k, skipped);
+  }
+  if (hn::AllFalse(df, hn::And(active, macro(blockIndex<kMacroShift>(di, c, bt.macroX, bt.macroY))))) {
+    return jumpSteps<kMacroShift>(df, di, exit, r, c, active, k, skipped);
+  }
+  return jumpSteps<kCoarseShift>(df, di, exit, r, c, active, k, skipped);
 }
 
 HWY_INLINE std::uint64_t count(DF df, MF m) { return static_cast<std::uint64_t>(hn::CountTrue(df, m)); }
