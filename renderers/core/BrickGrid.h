@@ -50,6 +50,8 @@ public:
   const float* macroMinima() const { return macroLo_.data(); }
   const float* macroMaxima() const { return macroHi_.data(); }
   int macroX() const { return mx_; }
+  int macroZ() const { return mz_; }
+  int fineZ() const { return fz_; }
   int macroY() const { return my_; }
   int fineX() const { return fx_; }
   int fineY() const { return fy_; }

@@ -87,6 +87,10 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v, Gradien
   by_ = bricks(ny_);
   bz_ = bricks(nz_);
   b_.assign(static_cast<std::size_t>(bx_) * by_ * bz_ * kVoxels, 0u);
+  qx_ = (nx_ + 3) / 4, qy_ = (ny_ + 3) / 4, qz_ = (nz_ + 3) / 4;
+  quadMax_.assign(static_cast<std::size_t>(qx_) * qy_ * qz_, 0.0f);
+  // The packed magnitude is within maxIndex (1 / 255 + 1 / 255^2) + 0.7% of the true one.
+  const float slack = maxIndex * (1.0f / 255.0f + 1.0f / 65025.0f);
   std::uint32_t* out = b_.data();
   for (int bk = 0; bk < bz_; ++bk)
     for (int bj = 0; bj < by_; ++bj)
@@ -98,7 +102,30 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v, Gradien
               const int vz = std::min(bk * kCells + z, nz_ - 1);
               const Gradient g = gradientOf(v, filter, vx, vy, vz);
               *out = encode(g.x, g.y, g.z, maxIndex);
+              const float m = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
+              if (m <= FLT_MAX) { // NaN and Inf gradients are stored as flat
+                float& q = quadMax_[(static_cast<std::size_t>(vz >> 2) * qy_ + (vy >> 2)) * qx_ + (vx >> 2)];
+                q = std::max(q, 1.007f * m + slack);
+              }
             }
+}
+
+std::vector<float> GradientVolume::blockMaxima(int shift, int blocksX, int blocksY, int blocksZ) const {
+  // Block b of 2^shift cells holds voxels [b 2^s, (b + 1) 2^s] per axis: the 4-voxel groups
+  // from b 2^(s-2) up to and including the one holding its last voxel.
+  const int per = 1 << (shift - 2);
+  std::vector<float> out(static_cast<std::size_t>(blocksX) * blocksY * blocksZ, 0.0f);
+  for (int k = 0; k < blocksZ; ++k)
+    for (int j = 0; j < blocksY; ++j)
+      for (int i = 0; i < blocksX; ++i) {
+        float m = 0.0f;
+        for (int c = k * per; c <= std::min(qz_ - 1, (k + 1) * per); ++c)
+          for (int b = j * per; b <= std::min(qy_ - 1, (j + 1) * per); ++b)
+            for (int a = i * per; a <= std::min(qx_ - 1, (i + 1) * per); ++a)
+              m = std::max(m, quadMax_[(static_cast<std::size_t>(c) * qy_ + b) * qx_ + a]);
+        out[(static_cast<std::size_t>(k) * blocksY + j) * blocksX + i] = m;
+      }
+  return out;
 }
 
 Gradient GradientVolume::sampleNearest(double x, double y, double z) const {

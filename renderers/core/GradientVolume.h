@@ -102,12 +102,20 @@ public:
   }
   Gradient sampleNearest(double x, double y, double z) const;
 
+  // For Levoy's empty-space test: per block of 2^shift cells (shift 2, 3, 5: BrickGrid's fine,
+  // brick and macro levels, with their indexing), an upper bound of the packed gradients'
+  // index-space magnitude over the block's voxels (its cells' corners).
+  std::vector<float> blockMaxima(int shift, int blocksX, int blocksY, int blocksZ) const;
+
 private:
   const std::uint32_t* voxel(int bi, int bj, int bk, int lx, int ly, int lz) const {
     const std::int64_t brick = (static_cast<std::int64_t>(bk) * by_ + bj) * bx_ + bi;
     return b_.data() + brick * kVoxels + (static_cast<std::int64_t>(lz) * kEdge + ly) * kEdge + lx;
   }
   std::vector<std::uint32_t> b_; // bricked, packed (x, y, z direction bytes, magnitude byte)
+  // Largest magnitude per 4^3 voxels [4i, 4i + 4) per axis, rounded up past the packing's error.
+  std::vector<float> quadMax_;
+  int qx_ = 0, qy_ = 0, qz_ = 0;
   int nx_ = 0, ny_ = 0, nz_ = 0, bx_ = 0, by_ = 0, bz_ = 0;
   float maxMagnitude_ = 0.0f, decodeScale_ = 0.0f;
   GradientFilter filter_ = GradientFilter::Central;

@@ -209,29 +209,51 @@ void RayCaster::prepareSide(bool back) {
       mix(&seen, 1);
     }
   }
+  // Levoy: a sample contributes only within half-width radius g / G of the apex value, where
+  // g, its world gradient magnitude, is at most |normalFromIndex|_F times the block's index
+  // gradient bound (interpolation never exceeds the largest corner).
+  const bool levoy = p.mode == RenderMode::Levoy;
+  const BrickGrid& bg = st_->bricks;
+  double frobenius = 0.0;
+  for (double m : st_->frame.normalFromIndex.m) frobenius += m * m;
+  const float gradientScale = levoy && ctx.maxGradient > 0.0f && p.levoy.radius > 0.0f
+                                  ? static_cast<float>(p.levoy.radius * std::sqrt(frobenius) / ctx.maxGradient)
+                                  : 0.0f;
+  if (levoy) {
+    mix(&gradientScale, sizeof gradientScale);
+    if (!st_->gradientBoundsValid) {
+      st_->gradientFine = st_->gradients.blockMaxima(2, bg.fineX(), bg.fineY(), bg.fineZ());
+      st_->gradientCoarse = st_->gradients.blockMaxima(3, bg.bx(), bg.by(), bg.bz());
+      st_->gradientMacro = st_->gradients.blockMaxima(5, bg.macroX(), bg.macroY(), bg.macroZ());
+      st_->gradientBoundsValid = true;
+      ++levoyBoundBuilds_;
+    }
+    mix(&levoyBoundBuilds_, sizeof levoyBoundBuilds_);
+  }
   if (key == ctx.visibilityKey && !ctx.visible.empty()) return;
   ctx.visibilityKey = key;
-  auto canSee = [&](float lo, float hi) {
+  auto canSee = [&](float lo, float hi, const std::vector<float>& gradient, std::size_t b) {
     switch (p.mode) {
     case RenderMode::Composite: return ctx.stepTable.anyOpacity(lo, hi);
     case RenderMode::Isosurface: return lo <= p.iso.value && p.iso.value <= hi;
-    case RenderMode::Levoy:
-      return p.levoy.color.a > 0.0f && lo <= p.levoy.baseIntensity + p.levoy.radius &&
-             hi >= p.levoy.baseIntensity - p.levoy.radius;
+    case RenderMode::Levoy: {
+      const float half = gradientScale * gradient[b];
+      return p.levoy.color.a > 0.0f && lo <= p.levoy.baseIntensity + half && hi >= p.levoy.baseIntensity - half;
+    }
     default: return true;
     }
   };
-  ctx.visible.resize(st_->bricks.count());
-  for (std::size_t b = 0; b < st_->bricks.count(); ++b) {
-    ctx.visible[b] = canSee(st_->bricks.minimum(b), st_->bricks.maximum(b)) ? 1 : 0;
+  ctx.visible.resize(bg.count());
+  for (std::size_t b = 0; b < bg.count(); ++b) {
+    ctx.visible[b] = canSee(bg.minimum(b), bg.maximum(b), st_->gradientCoarse, b) ? 1 : 0;
   }
-  ctx.fineVisible.resize(st_->bricks.fineCount());
-  for (std::size_t b = 0; b < st_->bricks.fineCount(); ++b) {
-    ctx.fineVisible[b] = canSee(st_->bricks.fineMinimum(b), st_->bricks.fineMaximum(b)) ? 1 : 0;
+  ctx.fineVisible.resize(bg.fineCount());
+  for (std::size_t b = 0; b < bg.fineCount(); ++b) {
+    ctx.fineVisible[b] = canSee(bg.fineMinimum(b), bg.fineMaximum(b), st_->gradientFine, b) ? 1 : 0;
   }
-  ctx.macroVisible.resize(st_->bricks.macroCount());
-  for (std::size_t b = 0; b < st_->bricks.macroCount(); ++b) {
-    ctx.macroVisible[b] = canSee(st_->bricks.macroMinimum(b), st_->bricks.macroMaximum(b)) ? 1 : 0;
+  ctx.macroVisible.resize(bg.macroCount());
+  for (std::size_t b = 0; b < bg.macroCount(); ++b) {
+    ctx.macroVisible[b] = canSee(bg.macroMinimum(b), bg.macroMaximum(b), st_->gradientMacro, b) ? 1 : 0;
   }
   // Three spare bytes: the SIMD kernels read a flag as a 4-byte gather.
   for (auto* flags : {&ctx.visible, &ctx.fineVisible, &ctx.macroVisible}) flags->resize(flags->size() + 3, 0);
@@ -249,6 +271,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   }
   if (plan_.gradientVolume && !gradientsValid_) {
     levoyMaxValid_ = false;
+    st_->gradientBoundsValid = false;
     bound_->buildGradients(st_->gradients, params_.gradientFilter);
     gradientsValid_ = true;
     ++gradientBuilds_;
@@ -260,6 +283,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
     bound_->buildBricks(st_->bricks);
     bricksValid_ = true;
     ++brickBuilds_;
+    st_->gradientBoundsValid = false;
   }
   st_->frame = FrameContext{};
   st_->frame.gradients = gradientsValid_ ? &st_->gradients : nullptr;

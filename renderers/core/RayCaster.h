@@ -107,7 +107,7 @@ private:
   std::uint64_t gradientVersion_ = 0, brickVersion_ = 0, version_ = 0;
   bool gradientsValid_ = false, bricksValid_ = false;
   int gradientBuilds_ = 0;
-  std::uint64_t brickBuilds_ = 0;
+  std::uint64_t brickBuilds_ = 0, levoyBoundBuilds_ = 0;
   Mat3 levoyMaxMatrix_;
   float levoyMax_ = 0.0f;
   bool levoyMaxValid_ = false;

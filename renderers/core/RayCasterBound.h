@@ -40,6 +40,10 @@ struct RayCaster::Derived {
   SegmentFn frontFn = nullptr, backFn = nullptr;
   kernels::KernelFrame kernel; // the packet kernels' view of the front side
   PixelRays rays;              // the frame's pixel rays
+  // Levoy's block test: the gradient bound per fine, brick and macro block (index units),
+  // built on first use after the gradients or bricks change.
+  std::vector<float> gradientFine, gradientCoarse, gradientMacro;
+  bool gradientBoundsValid = false;
 };
 
 // A fixed offset in [0, 1) per viewport pixel (an integer hash), so jittered images do not
