@@ -62,6 +62,8 @@ OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* p
     placeCamera(scene, volume, request.move);
   }
   const int sides = twoSides ? 2 : 1;
+  const double stillRate = window->GetDesiredUpdateRate();
+  if (request.desiredUpdateRate > 0) window->SetDesiredUpdateRate(request.desiredUpdateRate);
   window->Render();
   for (int s = 0; s < sides; ++s) {
     result.firstFrameMs[s] = scene.lastFrameMs(static_cast<Side>(s));
@@ -72,6 +74,7 @@ OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* p
       result.frameMs[s].push_back(scene.lastFrameMs(static_cast<Side>(s)));
     }
   }
+  window->SetDesiredUpdateRate(stillRate); // a shared window goes back to still frames
   for (int s = 0; s < sides; ++s) {
     std::vector<double> t = result.frameMs[s];
     if (t.empty()) {

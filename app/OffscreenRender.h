@@ -39,6 +39,10 @@ struct OffscreenRequest {
   // renders in one process then share one X connection and GL context instead of opening one
   // each (Xvfb refuses connections after a hundred or so). Null: a window of its own.
   vtkRenderWindow* window = nullptr;
+  // Frames/s the window asks of its mappers, as VTK's interactor does while the camera moves
+  // (our mapper then renders its coarse frame, fixed-point adjusts its sampling). 0: still
+  // frames at full quality.
+  double desiredUpdateRate = 0.0;
 };
 
 struct OffscreenResult {

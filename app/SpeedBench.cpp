@@ -32,7 +32,7 @@ namespace voxlab {
 namespace {
 
 const std::vector<std::string> kScenes = {"ct-skin-bone", "ct-bone", "ct-mip", "mri", "marschner-lobb", "sparse"};
-const std::vector<std::string> kModes = {"mip", "composite", "shaded", "iso", "levoy"};
+const std::vector<std::string> kModes = {"mip", "composite", "shaded", "iso", "levoy", "drag"};
 
 std::vector<std::string> splitList(const std::string& s) {
   std::vector<std::string> out;
@@ -99,7 +99,10 @@ struct Pair {
 Pair renderPair(const LoadedVolume& vol, const TransferPreset& preset, const Case& c, vtkRenderWindow* window) {
   Pair p;
   core::RenderMode mode = core::RenderMode::Composite;
-  const bool shade = c.mode == "shaded" || c.mode == "iso" || c.mode == "levoy";
+  // "drag": shaded composite as the window renders it while the camera moves (VTK's
+  // interactor asks 15 frames/s): our coarse frame against fixed-point's own adjustment.
+  const bool drag = c.mode == "drag";
+  const bool shade = c.mode == "shaded" || c.mode == "iso" || c.mode == "levoy" || drag;
   if (c.mode == "mip") mode = core::RenderMode::Mip;
   else if (c.mode == "iso") mode = core::RenderMode::Isosurface;
   else if (c.mode == "levoy") mode = core::RenderMode::Levoy;
@@ -110,10 +113,10 @@ Pair renderPair(const LoadedVolume& vol, const TransferPreset& preset, const Cas
   vtkProperty->DeepCopy(property);
   Technique t;
   t.mode = mode;
-  t.interactiveAdjust = false;
+  t.interactiveAdjust = drag;
   if (c.stepVoxels > 0) t.sampleDistance = c.stepVoxels * minSpacing(vol);
   p.vtkMapper = "fixedpoint";
-  p.vtkMode = c.mode == "mip" ? "mip" : "composite";
+  p.vtkMode = c.mode == "mip" ? "mip" : (drag ? "composite, interactive" : "composite");
   if (mode == core::RenderMode::Isosurface) {
     const float iso = autoIsoValue(property, vol.info.range[0], vol.info.range[1]);
     t.front.isoValue = iso;
@@ -143,6 +146,7 @@ Pair renderPair(const LoadedVolume& vol, const TransferPreset& preset, const Cas
   req.technique[0] = req.technique[1] = t;
   req.rightProperty = vtkProperty;
   req.window = window;
+  if (drag) req.desiredUpdateRate = 15.0;
   p.r = renderOffscreen(vol, property, req);
   p.ok = p.r.ok;
   p.error = p.r.error;
@@ -252,7 +256,9 @@ std::string speedUsage() {
          "                (mricron-data's ch2), marschner-lobb (256^3), sparse (a sphere of radius 20 in an\n"
          "                empty 256^3); default all\n"
          "  --modes       of mip, composite, shaded, iso (against the GPU mapper's isosurface), levoy\n"
-         "                (against fixed-point with gradient opacity); default all\n"
+         "                (against fixed-point with gradient opacity), drag (shaded composite as rendered\n"
+         "                while the camera moves: our coarse frame, fixed-point's own adjustment);\n"
+         "                default all\n"
          "  --quick       the first scene only and 2 frames (unless --scenes / --frames say otherwise)\n"
          "  --scaling     also the cost against pixels (256^2..1024^2), volume size (128^3..512^3, Marschner-\n"
          "                Lobb) and step (1..0.25 voxel): ours and fixed-point, composite\n"
