@@ -132,8 +132,14 @@ LoadResult runReader(vtkAlgorithm* reader, const std::string& source, const Load
                      std::uint64_t headerBytes = 0) {
   VtkMessageCapture messages; // what VTK prints during this load becomes the refusal's reason
   ReaderWatch watch(reader, options);
+  // The reader's own error first; what its helpers printed (a decompressor, a parser) adds why.
+  auto problem = [&]() {
+    const std::string own = watch.error(), printed = messages.problem();
+    if (own.empty() || printed.empty() || own == printed) return own.empty() ? printed : own;
+    return own + " (" + printed + ")";
+  };
   reader->UpdateInformation();
-  std::string err = watch.error().empty() ? messages.problem() : watch.error();
+  std::string err = problem();
   if (!err.empty() || reader->GetErrorCode() != 0) {
     return failure(source, err.empty() ? "the reader failed without saying why" : err);
   }
@@ -153,7 +159,7 @@ LoadResult runReader(vtkAlgorithm* reader, const std::string& source, const Load
     return r;
   }
   auto* out = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
-  err = watch.error().empty() ? messages.problem() : watch.error();
+  err = problem();
   if (!err.empty() || reader->GetErrorCode() != 0 || !out) {
     return failure(source, err.empty() ? "the reader failed without saying why" : err);
   }

@@ -1,4 +1,5 @@
 #include "io/FldReader.h"
+#include "io/CheckedSize.h"
 
 #include <algorithm>
 #include <cctype>
@@ -140,14 +141,11 @@ bool FldReader::ReadHeader(Header& header) {
                 "unsupported data type '" + value("data") + "' (byte or short)");
   }
 
-  // Three int dims can overflow even 64 bits (2^93), so refuse what no vtkIdType can index.
-  const std::uint64_t elem = header.scalarType == VTK_UNSIGNED_SHORT ? 2 : 1;
-  std::uint64_t bytes = elem;
-  for (int d : header.dims) {
-    if (bytes > (std::uint64_t(1) << 62) / static_cast<std::uint64_t>(d))
-      return Fail(vtkErrorCode::FileFormatError, "dimensions too large");
-    bytes *= static_cast<std::uint64_t>(d);
-  }
+  // Three int dims can overflow even 64 bits (2^93): the checked product refuses that.
+  const VolumeSize size = volumeSize({header.dims[0], header.dims[1], header.dims[2]}, 1,
+                                     header.scalarType == VTK_UNSIGNED_SHORT ? 2 : 1);
+  if (!size.ok) return Fail(vtkErrorCode::FileFormatError, "dimensions too large: " + size.error);
+  const std::uint64_t bytes = size.bytes;
   std::error_code ec;
   const std::uintmax_t fileSize = std::filesystem::file_size(FileName, ec);
   const std::uint64_t offset = static_cast<std::uint64_t>(header.dataOffset);

@@ -314,6 +314,8 @@ TEST_CASE("an error VTK reports while reading becomes the refusal", "[app][bad-i
   const LoadResult r = loadVolume(path.string());
   INFO(r.error);
   CHECK_FALSE(r.ok);
-  CHECK_THAT(r.error, Contains("damaged.vti"));
-  CHECK(r.error.size() > std::string("cannot open '" + path.string() + "': ").size() + 5);
+  // The reader's own error, and what its zlib compressor printed through vtkOutputWindow
+  // (caught by VtkMessageCapture, not printed).
+  CHECK_THAT(r.error, Contains("damaged.vti") && Contains("Error reading extent 0 31 0 31 0 31") &&
+                          Contains("Zlib error while uncompressing data"));
 }
