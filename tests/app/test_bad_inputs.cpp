@@ -261,6 +261,16 @@ TEST_CASE("FIFOs, devices and links to them are refused without being opened", "
   expectRefused(cases);
 }
 
+TEST_CASE("a folder scan for DICOM stops at its file limit and says so", "[app][bad-input][dicom-scan]") {
+  // `voxlab info /` walked 26 000 files; the scan stops after 20 000 within 4 folder levels.
+  expectRefused({{"folder with 20001 files", "many",
+                  [](const fs::path& d) {
+                    fs::create_directories(d / "many" / "a");
+                    for (int i = 0; i <= 20000; ++i) write(d / "many" / "a" / std::to_string(i), "");
+                  },
+                  "holds more than 20000 files within 4 folder levels"}});
+}
+
 TEST_CASE("a volume larger than the memory budget is refused before it is read", "[app][bad-input][budget]") {
   setMemoryAvailableForTesting(8'000'000'000ull);
   expectRefused({
