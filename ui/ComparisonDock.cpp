@@ -1,5 +1,7 @@
 #include "ComparisonDock.h"
 
+#include "DockControls.h"
+
 #include "ComparisonImageWidget.h"
 #include "ComparisonView.h"
 #include "Document.h"
@@ -37,8 +39,9 @@ QString number(double v, int decimals) {
 } // namespace
 
 ComparisonDock::ComparisonDock(ComparisonView* view, Document* document, QWidget* parent)
-    : QDockWidget(tr("Comparison"), parent), view_(view), document_(document) {
+    : QDockWidget(parent), view_(view), document_(document) {
   setObjectName("ComparisonDock");
+  setDockTitles(this, tr("Compare"), tr("Comparison"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
   layout->addWidget(buildCompareGroup(body), 1);
@@ -47,7 +50,7 @@ ComparisonDock::ComparisonDock(ComparisonView* view, Document* document, QWidget
   layout->addWidget(buildAccuracyGroup(body));
   probe_ = new RayProbePanel(view_, body);
   layout->addWidget(probe_);
-  setWidget(body);
+  setScrollingWidget(this, body);
   connect(image_, &ComparisonImageWidget::pixelClicked, probe_, &RayProbePanel::probe);
 
   debounce_ = new QTimer(this);

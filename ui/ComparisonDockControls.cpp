@@ -68,9 +68,11 @@ QWidget* ComparisonDock::buildCompareGroup(QWidget* parent) {
   heatMax_->setToolTip(tr("Difference shown as white (black is 0, red a third, yellow two thirds)"));
   shown->addWidget(display_);
   shown->addWidget(swipe_, 1);
-  shown->addWidget(diffMode_);
-  shown->addWidget(heatMax_);
   v->addLayout(shown);
+  auto* difference = new QHBoxLayout;
+  difference->addWidget(diffMode_);
+  difference->addWidget(heatMax_, 1);
+  v->addLayout(difference);
 
   image_ = new ComparisonImageWidget(box);
   image_->setObjectName("comparisonImage");

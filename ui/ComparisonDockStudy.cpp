@@ -3,6 +3,8 @@
 // The study and the plot are app/'s; this file only gathers the view's state and shows them.
 #include "ComparisonDock.h"
 
+#include "LastFolder.h"
+
 #include "AccuracyPlot.h"
 #include "ComparisonView.h"
 #include "Document.h"
@@ -127,8 +129,9 @@ void ComparisonDock::showAccuracyPlot() {
     save->setObjectName("accuracySaveCsv");
     connect(buttons, &QDialogButtonBox::rejected, plotDialog_, &QDialog::hide);
     connect(save, &QPushButton::clicked, this, [this] {
-      const QString path = QFileDialog::getSaveFileName(plotDialog_, tr("Save the study as CSV"), "accuracy.csv",
-                                                        tr("CSV (*.csv)"));
+      const QString path = QFileDialog::getSaveFileName(plotDialog_, tr("Save the study as CSV"),
+                                                        inLastFolder("accuracy.csv"), tr("CSV (*.csv)"));
+      rememberFolder(path);
       if (!path.isEmpty()) saveAccuracyCsv(path);
     });
     v->addWidget(buttons);

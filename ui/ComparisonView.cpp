@@ -19,6 +19,10 @@
 #include <vtkRenderer.h>
 
 namespace voxlab {
+namespace {
+constexpr int kMapperChars = 9; // "VTK GPU r…" at the narrowest
+constexpr int kModeChars = 7;    // "composi…"
+} // namespace
 
 ComparisonView::ComparisonView(Document* document, QWidget* parent)
     : QWidget(parent), document_(document) {
@@ -33,14 +37,14 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
     auto* row = new QHBoxLayout(w);
     row->setContentsMargins(0, 0, 0, 0);
     const int i = static_cast<int>(side);
-    row->addWidget(new QLabel(side == Side::Left ? tr("Left:") : tr("Right:"), w));
     combo_[i] = makeMapperCombo(side);
     row->addWidget(combo_[i]);
     mode_[i] = makeModeCombo(side);
     row->addWidget(mode_[i]);
     time_[i] = new QLabel(tr("—"), w);
     time_[i]->setObjectName(side == Side::Left ? "leftFrameTime" : "rightFrameTime");
-    time_[i]->setMinimumWidth(110);
+    // Its room comes from the stretch beside it, so a narrow window cuts the time, not the pickers.
+    time_[i]->setMinimumWidth(1);
     row->addWidget(time_[i]);
     row->addStretch(1);
     return w;
@@ -95,6 +99,10 @@ ComparisonView::~ComparisonView() = default;
 QComboBox* ComparisonView::makeMapperCombo(Side side) {
   auto* combo = new QComboBox(this);
   combo->setObjectName(side == Side::Left ? "leftMapper" : "rightMapper");
+  // Narrow windows shorten the label rather than widen the window; the full name is in the list.
+  combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  combo->setMinimumContentsLength(kMapperChars);
+  combo->setToolTip(side == Side::Left ? tr("The left view's mapper") : tr("The right view's mapper"));
   for (const auto& m : mapperCatalog()) {
     combo->addItem(QString::fromStdString(m.label), QString::fromStdString(m.id));
     combo->setItemData(combo->count() - 1, QString::fromStdString(m.description), Qt::ToolTipRole);
@@ -109,6 +117,8 @@ QComboBox* ComparisonView::makeMapperCombo(Side side) {
 QComboBox* ComparisonView::makeModeCombo(Side side) {
   auto* combo = new QComboBox(this);
   combo->setObjectName(side == Side::Left ? "leftMode" : "rightMode");
+  combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  combo->setMinimumContentsLength(kModeChars);
   fillModeCombo(combo);
   connect(combo, &QComboBox::currentIndexChanged, this, [this, combo, side](int) {
     setMode(side, static_cast<core::RenderMode>(combo->currentData().toInt()));
@@ -117,10 +127,17 @@ QComboBox* ComparisonView::makeModeCombo(Side side) {
 }
 
 void ComparisonView::setMode(Side side, core::RenderMode mode) {
-  SideSettings s = document_->session().sides[static_cast<std::size_t>(side)];
-  if (s.mode != mode) {
-    s.mode = mode;
-    document_->setSide(static_cast<int>(side), s); // comes back through applyDocument
+  // Linked sides (render settings dock) take the mode together, from either picker.
+  Session s = document_->session();
+  bool changed = false;
+  for (int i = 0; i < 2; ++i) {
+    if ((i == static_cast<int>(side) || s.linked) && s.side(i).mode != mode) {
+      s.side(i).mode = mode;
+      changed = true;
+    }
+  }
+  if (changed) {
+    document_->setSession(s); // comes back through applyDocument
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include "Document.h"
 #include "DockControls.h"
+#include "vtk/MapperCatalog.h"
 #include "SessionEdit.h"
 
 #include <QCheckBox>
@@ -11,6 +12,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -24,8 +26,9 @@ constexpr int kSliderSteps = 1000;
 }
 
 CutPlaneDock::CutPlaneDock(Document* document, QUndoStack* undo, QWidget* parent)
-    : QDockWidget(tr("Cutting plane"), parent), document_(document), undo_(undo) {
+    : QDockWidget(parent), document_(document), undo_(undo) {
   setObjectName("CutPlaneDock");
+  setDockTitles(this, tr("Plane"), tr("Cutting plane"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
   enabled_ = new QCheckBox(tr("Cut the volume"), body);
@@ -43,16 +46,17 @@ CutPlaneDock::CutPlaneDock(Document* document, QUndoStack* undo, QWidget* parent
     normal_[i]->setKeyboardTracking(false);
     normalRow->addWidget(normal_[i]);
   }
+  form->addRow(tr("Normal"), normalRow);
+  auto* axisRow = new QHBoxLayout;
   for (int axis = 0; axis < 3; ++axis) {
     auto* b = new QPushButton(QString("XYZ"[axis]), body);
     b->setToolTip(tr("Normal along %1").arg(QChar("XYZ"[axis])));
-    b->setMaximumWidth(28);
-    normalRow->addWidget(b);
+    axisRow->addWidget(b);
     connect(b, &QPushButton::clicked, this, [this, axis] {
       editPlane([&](CutPlaneSettings& p) { p.setNormal(axis == 0, axis == 1, axis == 2); }, -1, tr("Plane normal"));
     });
   }
-  form->addRow(tr("Normal"), normalRow);
+  form->addRow(tr("Along"), axisRow);
   auto* offsetRow = new QHBoxLayout;
   offsetSlider_ = new QSlider(Qt::Horizontal, body);
   offsetSlider_->setObjectName("planeOffsetSlider");
@@ -90,7 +94,8 @@ CutPlaneDock::CutPlaneDock(Document* document, QUndoStack* undo, QWidget* parent
   isoRow->addWidget(iso_, 1);
   sideForm->addRow(tr("Iso value"), isoRow);
   auto* colorRow = new QHBoxLayout;
-  autoIsoColor_ = new QCheckBox(tr("from the transfer function"), sides);
+  autoIsoColor_ = new QCheckBox(tr("auto"), sides);
+  autoIsoColor_->setToolTip(tr("The transfer function's colour at the iso value"));
   autoIsoColor_->setObjectName("planeIsoColorAuto");
   isoColor_ = new QPushButton(tr("Colour…"), sides);
   isoColor_->setObjectName("planeIsoColor");
@@ -99,9 +104,14 @@ CutPlaneDock::CutPlaneDock(Document* document, QUndoStack* undo, QWidget* parent
   sideForm->addRow(tr("Iso colour"), colorRow);
   transfer_ = makePairCombo(sides, "planeTransfer", tr("Front transfer function"), tr("Back transfer function"));
   sideForm->addRow(tr("Transfer"), transfer_);
+  sideHint_ = new QLabel(sides);
+  sideHint_->setObjectName("planeSideHint");
+  sideHint_->setWordWrap(true);
+  sideHint_->setStyleSheet("color: #c08000");
+  sideForm->addRow(sideHint_);
   layout->addWidget(sides);
   layout->addStretch(1);
-  setWidget(body);
+  setScrollingWidget(this, body);
 
   connect(enabled_, &QCheckBox::toggled, this, [this](bool on) {
     editPlane([&](CutPlaneSettings& p) { p.enabled = on; }, -1, on ? tr("Cut on") : tr("Cut off"));
@@ -221,6 +231,20 @@ void CutPlaneDock::refresh() {
     isoColor_->setStyleSheet(QString());
   }
   transfer_->setCurrentIndex(transfer_->findData(static_cast<int>(front ? s.frontTransfer : s.backTransfer)));
+  // A mapper that ignores the plane (VTK's) has no sides of it: its per-side mode and transfer
+  // function would silently do nothing, so they are off and say why.
+  const MapperEntry* mapper = findMapper(s.mapper);
+  const bool cuts = !mapper || mapper->cutPlane;
+  const QString why = cuts ? QString()
+                           : tr("%1 ignores the cutting plane: the mode and transfer function per side of "
+                                "the plane apply to VoxLab's ray caster only.")
+                                 .arg(QString::fromStdString(mapper->label));
+  for (QWidget* w : std::initializer_list<QWidget*>{planeSide_, mode_, transfer_}) {
+    w->setEnabled(cuts);
+    w->setToolTip(why);
+  }
+  sideHint_->setText(why);
+  sideHint_->setVisible(!cuts);
 }
 
 } // namespace voxlab

@@ -11,6 +11,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QLabel;
 class QPushButton;
 class QSlider;
 class QUndoStack;
@@ -47,6 +48,7 @@ private:
   QCheckBox* autoIsoColor_;
   QPushButton* isoColor_;
   QComboBox* transfer_;
+  QLabel* sideHint_; // why the per-side controls are off for a mapper without the plane
   int dragKey_ = -1;
 };
 

@@ -1,5 +1,7 @@
 #include "InfoDock.h"
 
+#include "DockControls.h"
+
 #include "Document.h"
 #include "HistogramWidget.h"
 
@@ -9,8 +11,9 @@
 namespace voxlab {
 
 InfoDock::InfoDock(Document* document, QWidget* parent)
-    : QDockWidget(tr("Volume info"), parent), document_(document) {
+    : QDockWidget(parent), document_(document) {
   setObjectName("InfoDock");
+  setDockTitles(this, tr("Info"), tr("Volume info"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
   text_ = new QLabel(tr("No volume loaded"), body);
@@ -21,7 +24,7 @@ InfoDock::InfoDock(Document* document, QWidget* parent)
   histogram_ = new HistogramWidget(body);
   layout->addWidget(text_);
   layout->addWidget(histogram_, 1);
-  setWidget(body);
+  setScrollingWidget(this, body);
   connect(document_, &Document::volumeChanged, this, &InfoDock::refresh);
 }
 

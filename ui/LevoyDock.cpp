@@ -22,8 +22,9 @@
 namespace voxlab {
 
 LevoyDock::LevoyDock(Document* document, QUndoStack* undo, QWidget* parent)
-    : QDockWidget(tr("Levoy 2D transfer function"), parent), document_(document), undo_(undo) {
+    : QDockWidget(parent), document_(document), undo_(undo) {
   setObjectName("LevoyDock");
+  setDockTitles(this, tr("Levoy"), tr("Levoy 2D transfer function"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
   auto* top = new QHBoxLayout;
@@ -56,7 +57,8 @@ LevoyDock::LevoyDock(Document* document, QUndoStack* undo, QWidget* parent)
   auto* colorRow = new QHBoxLayout;
   color_ = new QPushButton(tr("Colour…"), body);
   color_->setObjectName("levoyColor");
-  autoColor_ = new QCheckBox(tr("from the transfer function"), body);
+  autoColor_ = new QCheckBox(tr("auto"), body);
+  autoColor_->setToolTip(tr("The transfer function's colour at the apex"));
   autoColor_->setObjectName("levoyAutoColor");
   colorRow->addWidget(color_);
   colorRow->addWidget(autoColor_);
@@ -68,7 +70,7 @@ LevoyDock::LevoyDock(Document* document, QUndoStack* undo, QWidget* parent)
   useMode_ = new QPushButton(tr("Render this side in Levoy mode"), body);
   useMode_->setObjectName("levoyUseMode");
   layout->addWidget(useMode_);
-  setWidget(body);
+  setScrollingWidget(this, body);
 
   connect(side_, &QComboBox::currentIndexChanged, this, &LevoyDock::refresh);
   connect(planeSide_, &QComboBox::currentIndexChanged, this, &LevoyDock::refresh);

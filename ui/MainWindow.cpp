@@ -5,6 +5,7 @@
 #include "DicomSeries.h"
 #include "Document.h"
 #include "InfoDock.h"
+#include "LastFolder.h"
 #include "SampleVolumes.h"
 #include "TransferPreset.h"
 #include "VolumeFormat.h"
@@ -198,26 +199,21 @@ void MainWindow::showError(const QString& title, const QString& message) {
 }
 
 void MainWindow::chooseFile() {
-  QSettings settings;
   QStringList filters;
   for (const std::string& f : fileDialogFilters()) {
     filters << QString::fromStdString(f);
   }
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open Volume"),
-                                                    settings.value("lastDir", QDir::homePath()).toString(),
-                                                    filters.join(";;"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open Volume"), lastFolder(), filters.join(";;"));
   if (!path.isEmpty()) {
-    settings.setValue("lastDir", QFileInfo(path).absolutePath());
+    rememberFolder(path);
     openSource(path);
   }
 }
 
 void MainWindow::chooseDicomFolder() {
-  QSettings settings;
-  const QString dir = QFileDialog::getExistingDirectory(
-      this, tr("Open DICOM Folder"), settings.value("lastDir", QDir::homePath()).toString());
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open DICOM Folder"), lastFolder());
   if (!dir.isEmpty()) {
-    settings.setValue("lastDir", dir);
+    rememberFolder(dir, true);
     openSource(dir);
   }
 }
@@ -225,7 +221,9 @@ void MainWindow::chooseDicomFolder() {
 void MainWindow::restoreSettings() {
   QSettings s;
   restoreGeometry(s.value("window/geometry").toByteArray());
-  restoreState(s.value("window/state").toByteArray());
+  if (!restoreState(s.value("window/state").toByteArray())) {
+    fitDockAreas();
+  }
   recent_ = s.value("recentFiles").toStringList();
   updateRecentMenu();
   // The command line, else what was used last, else the catalogue's default pair in the default

@@ -77,6 +77,8 @@ protected:
 private:
   void buildMenus();
   void buildDocks();
+  void updateDockTabToolTips();
+  void fitDockAreas(); // each dock area as wide as its widest dock's contents, the view gets the rest
   void applySession(const Session& session);
   void chooseSessionToOpen();
   void chooseSessionToSave();

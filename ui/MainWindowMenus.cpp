@@ -98,6 +98,10 @@ void MainWindow::buildMenus() {
   for (QDockWidget* d : std::initializer_list<QDockWidget*>{info_, tfDock_, levoyDock_, planeDock_, settingsDock_, comparisonDock_}) {
     QAction* toggle = d->toggleViewAction();
     toggle->setShortcut(QKeySequence(QString("Ctrl+%1").arg(dockKey++)));
+    // A dock brought back comes to the front of its tab group, not behind the current tab.
+    connect(toggle, &QAction::triggered, d, [d](bool on) {
+      if (on) d->raise();
+    });
     docks->addAction(toggle);
   }
   connect(view_, &ComparisonView::mapperChanged, this, [this] { saveSettings(); });

@@ -4,6 +4,7 @@
 
 #include "ComparisonView.h"
 #include "Document.h"
+#include "LastFolder.h"
 #include "OffscreenRender.h"
 #include "ScreenshotDialog.h"
 #include "VtkViewport.h"
@@ -35,14 +36,12 @@ void MainWindow::saveScreenshot() {
     return;
   }
   const ScreenshotChoice c = dialog.choice();
-  QSettings settings;
-  const QString path = QFileDialog::getSaveFileName(
-      this, tr("Save Screenshot"), settings.value("lastShotDir", QDir::homePath()).toString() + "/voxlab.png",
-      tr("PNG images (*.png)"));
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save Screenshot"), inLastFolder("voxlab.png"), tr("PNG images (*.png)"));
   if (path.isEmpty()) {
     return;
   }
-  settings.setValue("lastShotDir", QFileInfo(path).absolutePath());
+  rememberFolder(path);
   QImage image;
   if (c.windowSize) {
     image = view_->grab(c.scope);

@@ -9,6 +9,7 @@
 #include "Document.h"
 #include "InfoDock.h"
 #include "LevoyDock.h"
+#include "LastFolder.h"
 #include "RenderSettingsDock.h"
 #include "SceneSetup.h"
 #include "SessionEdit.h"
@@ -19,10 +20,16 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QSettings>
+#include <QScrollArea>
 #include <QStatusBar>
+#include <QStyle>
+#include <QTabBar>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <vtkRenderer.h>
+
+#include <algorithm>
 
 namespace voxlab {
 
@@ -45,9 +52,44 @@ void MainWindow::buildDocks() {
   comparisonDock_->hide();
   tfDock_->raise();
   settingsDock_->raise();
+  // Tabs show the docks' short titles; their tooltips the full names (Qt sets them to the tab text).
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    for (auto signal : {&QDockWidget::visibilityChanged, &QDockWidget::topLevelChanged}) {
+      connect(d, signal, this, [this] { QTimer::singleShot(0, this, &MainWindow::updateDockTabToolTips); });
+    }
+    connect(d, &QDockWidget::dockLocationChanged, this,
+            [this] { QTimer::singleShot(0, this, &MainWindow::updateDockTabToolTips); });
+  }
   connect(tfDock_, &TransferFunctionDock::interacting, view_, &ComparisonView::setInteracting);
   connect(levoyDock_, &LevoyDock::interacting, view_, &ComparisonView::setInteracting);
   connect(planeDock_, &CutPlaneDock::interacting, view_, &ComparisonView::setInteracting);
+}
+
+void MainWindow::fitDockAreas() {
+  const int scrollBar = style()->pixelMetric(QStyle::PM_ScrollBarExtent);
+  auto contentsWidth = [](QDockWidget* d) {
+    auto* scroll = qobject_cast<QScrollArea*>(d->widget());
+    return (scroll && scroll->widget() ? scroll->widget() : d->widget())->minimumSizeHint().width();
+  };
+  int width[2] = {0, 0}; // left, right
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    const Qt::DockWidgetArea area = dockWidgetArea(d);
+    if (area == Qt::LeftDockWidgetArea || area == Qt::RightDockWidgetArea) {
+      int& w = width[area == Qt::LeftDockWidgetArea ? 0 : 1];
+      w = std::max(w, contentsWidth(d) + scrollBar);
+    }
+  }
+  resizeDocks({settingsDock_, tfDock_}, {width[0], width[1]}, Qt::Horizontal);
+}
+
+void MainWindow::updateDockTabToolTips() {
+  for (QTabBar* bar : findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly)) {
+    for (int i = 0; i < bar->count(); ++i) {
+      for (QDockWidget* d : findChildren<QDockWidget*>()) {
+        if (d->windowTitle() == bar->tabText(i)) bar->setTabToolTip(i, d->property("fullTitle").toString());
+      }
+    }
+  }
 }
 
 Session MainWindow::currentSession() const {
@@ -97,23 +139,18 @@ void MainWindow::applySession(const Session& session) {
 }
 
 void MainWindow::chooseSessionToOpen() {
-  QSettings settings;
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open Session"),
-                                                    settings.value("lastSessionDir", QDir::homePath()).toString(),
-                                                    tr("VoxLab sessions (*.json)"));
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open Session"), lastFolder(), tr("VoxLab sessions (*.json)"));
   if (path.isEmpty()) return;
-  settings.setValue("lastSessionDir", QFileInfo(path).absolutePath());
+  rememberFolder(path);
   QString error;
   if (!openSession(path, error)) showError(tr("Cannot open session"), error + tr("\n\nNothing was changed."));
 }
 
 void MainWindow::chooseSessionToSave() {
-  QSettings settings;
-  const QString path = QFileDialog::getSaveFileName(
-      this, tr("Save Session"), settings.value("lastSessionDir", QDir::homePath()).toString() + "/session.json",
-      tr("VoxLab sessions (*.json)"));
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save Session"), inLastFolder("session.json"),
+                                                    tr("VoxLab sessions (*.json)"));
   if (path.isEmpty()) return;
-  settings.setValue("lastSessionDir", QFileInfo(path).absolutePath());
+  rememberFolder(path);
   QString error;
   if (!saveSessionTo(path, error)) showError(tr("Cannot save session"), error);
 }

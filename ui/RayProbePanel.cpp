@@ -95,6 +95,7 @@ RayProbePanel::RayProbePanel(ComparisonView* view, QWidget* parent)
   where_ = new QLabel(tr("<span style='color:#78aaff'>value</span> · <span style='color:#ff963c'>opacity</span>"
                          " · accumulated alpha · colour strip"), this);
   where_->setObjectName("probeWhere");
+  where_->setWordWrap(true); // the legend wraps in a narrow dock instead of widening it
   row->addWidget(toggle_);
   row->addWidget(where_, 1);
   v->addLayout(row);

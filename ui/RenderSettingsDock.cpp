@@ -26,8 +26,9 @@ QDoubleSpinBox* coefficient(QWidget* parent, const char* name, double max, doubl
 } // namespace
 
 RenderSettingsDock::RenderSettingsDock(Document* document, QWidget* parent)
-    : QDockWidget(tr("Render settings"), parent), document_(document) {
+    : QDockWidget(parent), document_(document) {
   setObjectName("RenderSettingsDock");
+  setDockTitles(this, tr("Settings"), tr("Render settings"));
   auto* body = new QWidget(this);
   auto* form = new QFormLayout(body);
   auto* top = new QHBoxLayout;
@@ -80,7 +81,7 @@ RenderSettingsDock::RenderSettingsDock(Document* document, QWidget* parent)
   threads_->setSpecialValueText(tr("all cores"));
   threads_->setKeyboardTracking(false);
   form->addRow(tr("Threads (VoxLab)"), threads_);
-  setWidget(body);
+  setScrollingWidget(this, body);
 
   connect(side_, &QComboBox::currentIndexChanged, this, &RenderSettingsDock::refresh);
   connect(linked_, &QCheckBox::toggled, this, [this](bool on) {

@@ -1,6 +1,7 @@
 #include "TransferFunctionDock.h"
 
 #include "DockControls.h"
+#include "LastFolder.h"
 #include "Document.h"
 #include "SessionEdit.h"
 #include "TransferFunctionEditor.h"
@@ -27,8 +28,9 @@
 namespace voxlab {
 
 TransferFunctionDock::TransferFunctionDock(Document* document, QUndoStack* undo, QWidget* parent)
-    : QDockWidget(tr("Transfer function"), parent), document_(document), undo_(undo) {
+    : QDockWidget(parent), document_(document), undo_(undo) {
   setObjectName("TransferFunctionDock");
+  setDockTitles(this, tr("Transfer"), tr("Transfer function"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
   auto* top = new QHBoxLayout;
@@ -85,7 +87,7 @@ TransferFunctionDock::TransferFunctionDock(Document* document, QUndoStack* undo,
   files->addWidget(save);
   files->addWidget(savePreset);
   layout->addLayout(files);
-  setWidget(body);
+  setScrollingWidget(this, body);
   refreshPresets();
 
   connect(which_, &QComboBox::currentIndexChanged, this, [this] { editor_->select(PointKind::None, -1); refresh(); });
@@ -112,13 +114,15 @@ TransferFunctionDock::TransferFunctionDock(Document* document, QUndoStack* undo,
     applyPresetWithUndo(undo_, document_, presets_->currentData().toString().toStdString());
   });
   connect(save, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save Transfer Function"), "transfer.json",
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save Transfer Function"), inLastFolder("transfer.json"),
                                                       tr("JSON (*.json)"));
+    rememberFolder(path);
     QString error;
     if (!path.isEmpty() && !saveFunction(path, error)) QMessageBox::warning(this, tr("Save failed"), error);
   });
   connect(load, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load Transfer Function"), {}, tr("JSON (*.json)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load Transfer Function"), lastFolder(), tr("JSON (*.json)"));
+    rememberFolder(path);
     QString error;
     if (!path.isEmpty() && !loadFunction(path, error)) QMessageBox::warning(this, tr("Load failed"), error);
   });
