@@ -5,6 +5,7 @@
 #include "io/HeaderCheck.h"
 #include "io/HeaderFile.h"
 
+#include <cctype>
 #include <fstream>
 #include <map>
 
@@ -76,11 +77,18 @@ std::string xmlDepthProblem(const std::string& path) {
   return {};
 }
 
+// The value of attribute `key` in the tag that starts at `from` (attributes may be separated by
+// any white space, newlines included).
 bool attribute(const std::string& text, std::size_t from, const std::string& key, std::string& value) {
   const std::size_t end = text.find('>', from);
-  const std::size_t at = text.find(" " + key + "=\"", from);
-  if (at == std::string::npos || at > end) return false;
-  const std::size_t b = at + key.size() + 3;
+  std::size_t at = from;
+  for (;;) {
+    at = text.find(key + "=\"", at + 1);
+    if (at == std::string::npos || at > end) return false;
+    const char before = text[at - 1];
+    if (before == ' ' || before == '\t' || before == '\n' || before == '\r') break;
+  }
+  const std::size_t b = at + key.size() + 2;
   const std::size_t e = text.find('"', b);
   if (e == std::string::npos) return false;
   value = text.substr(b, e - b);
@@ -141,7 +149,21 @@ HeaderCheck checkVtiHeader(const std::string& path) {
 }
 
 namespace {
-bool isLookupTable(const std::string& line) { return line.rfind("LOOKUP_TABLE", 0) == 0; }
+// The header ends where data begins: after SCALARS' LOOKUP_TABLE line, or at an attribute
+// whose data follows its own line at once (then the data size is not judged here).
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool endsLegacyHeader(const std::string& line) {
+  const std::string l = lower(trim(line));
+  for (const char* k : {"lookup_table", "color_scalars", "vectors", "normals", "tensors", "field",
+                        "texture_coordinates"}) {
+    if (l.rfind(k, 0) == 0) return true;
+  }
+  return false;
+}
 
 long long legacyTypeBytes(const std::string& t) {
   static const std::map<std::string, long long> sizes = {
@@ -159,19 +181,19 @@ HeaderCheck checkLegacyVtkHeader(const std::string& path) {
   if (!readHead(path, kMaxHeaderBytes, text, whole, error)) return headerRefused(error);
   if (text.rfind("# vtk DataFile", 0) != 0) return headerRefused("not a legacy VTK file (no '# vtk DataFile' line)");
   Lines lines;
-  if (!splitLines(text, false, isLookupTable, lines, error)) return headerRefused(error);
+  if (!splitLines(text, false, endsLegacyHeader, lines, error)) return headerRefused(error);
   if (lines.lines.size() < 4) return headerRefused("the header is cut short");
   const std::string format = trim(lines.lines[2]);
   const bool binary = lower(format) == "binary";
   if (!binary && lower(format) != "ascii") return headerRefused("third line is '" + format + "', not ASCII or BINARY");
-  if (trim(lines.lines[3]) != "DATASET STRUCTURED_POINTS")
+  if (lower(trim(lines.lines[3])) != "dataset structured_points")
     return headerRefused("'" + trim(lines.lines[3]) + "' is not an image (VoxLab reads DATASET STRUCTURED_POINTS)");
   std::vector<long long> dims;
   long long pointData = -1, components = 1, elem = 0;
   bool cellDataFirst = false;
   for (std::size_t i = 4; i < lines.lines.size(); ++i) {
     const std::string line = trim(lines.lines[i]);
-    const std::string word = line.substr(0, line.find(' '));
+    const std::string word = upper(line.substr(0, line.find(' ')));
     const std::string rest = line.size() > word.size() ? line.substr(word.size() + 1) : std::string();
     if (word == "DIMENSIONS") {
       if (!parseIntegers(rest, dims, 3) || dims.size() != 3)
@@ -200,9 +222,10 @@ HeaderCheck checkLegacyVtkHeader(const std::string& path) {
   if (pointData >= 0 && static_cast<std::uint64_t>(pointData) != size.voxels)
     return headerRefused("POINT_DATA " + std::to_string(pointData) + " does not match DIMENSIONS (" +
                          std::to_string(size.voxels) + " points)");
-  if (cellDataFirst || !lines.stopped || elem == 0) {
-    if (pointData < 0 || elem == 0) return headerRefused("the header holds no point SCALARS");
-    return headerOk(size.bytes);
+  const bool lookupTable = lines.stopped && lower(trim(lines.lines.back())).rfind("lookup_table", 0) == 0;
+  if (cellDataFirst || !lookupTable || elem == 0) {
+    if (pointData < 0) return headerRefused("the header holds no POINT_DATA");
+    return headerOk(size.bytes); // COLOR_SCALARS, FIELD, ...: VTK's reader judges the data
   }
   std::uint64_t fileSize = 0;
   regularFile(path, fileSize);

@@ -11,10 +11,25 @@
 
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
 namespace voxlab::hostile {
 namespace fs = std::filesystem;
+
+// A temporary folder per case, removed afterwards.
+struct Folder {
+  fs::path path;
+  Folder() {
+    static int n = 0;
+    path = fs::temp_directory_path() / ("voxlab_input_" + std::to_string(getpid()) + "_" + std::to_string(n++));
+    fs::create_directories(path);
+  }
+  ~Folder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
 
 inline void write(const fs::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));

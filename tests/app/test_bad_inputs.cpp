@@ -23,19 +23,6 @@ using Catch::Matchers::Contains;
 namespace {
 constexpr std::uint64_t kMemoryBound = 64ull << 20;
 
-struct Folder {
-  fs::path path;
-  Folder() {
-    static int n = 0;
-    path = fs::temp_directory_path() / ("voxlab_bad_" + std::to_string(getpid()) + "_" + std::to_string(n++));
-    fs::create_directories(path);
-  }
-  ~Folder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
 struct Hostile {
   const char* what;   // the class of input, for the report
   std::string file;   // the file (or folder) handed to loadVolume, inside the temp folder
@@ -329,3 +316,4 @@ TEST_CASE("an error VTK reports while reading becomes the refusal", "[app][bad-i
   CHECK_THAT(r.error, Contains("damaged.vti") && Contains("Error reading extent 0 31 0 31 0 31") &&
                           Contains("Zlib error while uncompressing data"));
 }
+
