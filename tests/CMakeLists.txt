@@ -44,6 +44,7 @@ voxlab_test(voxlab_render_tests
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp
           ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp
+          ui/test_first_sight.cpp
   LIBS voxlab_ui Qt6::Test LABELS "gl;ui")
 
 # The command line, end to end.

@@ -11,12 +11,16 @@
 #include <QImage>
 #include <QLabel>
 #include <QSignalBlocker>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+
+#include <algorithm>
+#include <cstdlib>
 
 namespace voxlab {
 namespace {
@@ -60,6 +64,23 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
   layout->addWidget(viewport_, 1);
 
   connect(viewport_, &VtkViewport::frameRendered, this, &ComparisonView::updateTimes);
+  for (int i = 0; i < 2; ++i) {
+    emptyHint_[i] = new QLabel(tr("This MinIP is empty: the smallest value on every ray is one the transfer "
+                                  "function makes transparent (here the air around the data). Use MIP, or "
+                                  "give low values some opacity."),
+                               viewport_);
+    emptyHint_[i]->setObjectName(i == 0 ? "leftEmptyHint" : "rightEmptyHint");
+    emptyHint_[i]->setWordWrap(true);
+    emptyHint_[i]->setAlignment(Qt::AlignCenter);
+    emptyHint_[i]->setStyleSheet("color: #e8e8e8; background: rgba(40, 44, 52, 210); padding: 8px; border-radius: 4px;");
+    emptyHint_[i]->hide();
+  }
+  // The frame is looked at once the paint that showed it is over (grabbing inside it recurses).
+  emptyCheck_ = new QTimer(this);
+  emptyCheck_->setSingleShot(true);
+  emptyCheck_->setInterval(0);
+  connect(emptyCheck_, &QTimer::timeout, this, &ComparisonView::updateEmptyHints);
+  connect(viewport_, &VtkViewport::frameRendered, emptyCheck_, qOverload<>(&QTimer::start));
   connect(document_, &Document::volumeChanged, this, &ComparisonView::onVolumeChanged);
   connect(document_, &Document::propertyChanged, this, &ComparisonView::applyDocument);
   applyDocument();
@@ -224,6 +245,60 @@ void ComparisonView::updateTimes() {
     time_[i]->setText(tr("%1 ms").arg(ms[i], 0, 'f', 1));
   }
   emit frameTimesChanged(ms[0], scene_->layout() == ViewLayout::SideBySide ? ms[1] : 0.0);
+}
+
+namespace {
+// True when the middle of `side` (its centre half, clear of the labels along the bottom) has
+// hardly a pixel that differs from the background seen in its top-left corner.
+bool looksEmpty(const QImage& image, const QRect& side) {
+  constexpr int kTolerance = 12;           // 8-bit levels per channel
+  constexpr double kMaxDifferent = 0.002;  // of the pixels looked at
+  const QRect middle(side.x() + side.width() / 4, side.y() + side.height() / 4, side.width() / 2, side.height() / 2);
+  const QRgb bg = image.pixel(side.x() + 2, side.y() + 2);
+  int different = 0, looked = 0;
+  for (int y = middle.top(); y <= middle.bottom(); y += 2) {
+    for (int x = middle.left(); x <= middle.right(); x += 2, ++looked) {
+      const QRgb p = image.pixel(x, y);
+      different += std::max({std::abs(qRed(p) - qRed(bg)), std::abs(qGreen(p) - qGreen(bg)),
+                             std::abs(qBlue(p) - qBlue(bg))}) > kTolerance;
+    }
+  }
+  return looked > 0 && different <= kMaxDifferent * looked;
+}
+} // namespace
+
+void ComparisonView::updateEmptyHints() {
+  const bool both = scene_->layout() == ViewLayout::SideBySide;
+  bool minip[2];
+  for (int i = 0; i < 2; ++i) {
+    minip[i] = (i == 0 || both) && scene_->technique(static_cast<Side>(i)).mode == core::RenderMode::MinIp;
+  }
+  QImage frame;
+  if ((minip[0] || minip[1]) && document_->hasVolume()) frame = viewport_->grabFramebuffer();
+  const int half = frame.width() / 2;
+  for (int i = 0; i < 2; ++i) {
+    const QRect side = !both ? frame.rect() : i == 0 ? QRect(0, 0, half, frame.height())
+                                                     : QRect(half, 0, frame.width() - half, frame.height());
+    emptyHint_[i]->setVisible(minip[i] && !frame.isNull() && looksEmpty(frame, side));
+  }
+  placeEmptyHints();
+}
+
+void ComparisonView::placeEmptyHints() {
+  const bool both = scene_->layout() == ViewLayout::SideBySide;
+  const int w = both ? viewport_->width() / 2 : viewport_->width();
+  for (int i = 0; i < 2; ++i) {
+    const int width = std::min(w - 24, 420);
+    emptyHint_[i]->setFixedWidth(std::max(width, 80));
+    emptyHint_[i]->adjustSize();
+    const int x0 = (i == 1 && both ? w : 0) + (w - emptyHint_[i]->width()) / 2;
+    emptyHint_[i]->move(x0, (viewport_->height() - emptyHint_[i]->height()) / 2);
+  }
+}
+
+void ComparisonView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  placeEmptyHints();
 }
 
 QImage ComparisonView::grab(ScreenshotScope scope) {

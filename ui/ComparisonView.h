@@ -10,6 +10,7 @@
 class QComboBox;
 class QLabel;
 class QImage;
+class QTimer;
 
 namespace voxlab {
 
@@ -42,6 +43,8 @@ public:
 
   // What the window shows now, in device pixels; a side is cropped from the whole view.
   QImage grab(ScreenshotScope scope);
+  // The note over a side whose MinIP came out empty (hidden otherwise), for the tests.
+  QLabel* emptyHint(Side side) const { return emptyHint_[static_cast<int>(side)]; }
 
 signals:
   void mapperChanged(voxlab::Side side, const QString& id);
@@ -54,6 +57,13 @@ private:
   QComboBox* makeMapperCombo(Side side);
   QComboBox* makeModeCombo(Side side);
   void updateModeHint(Side side);
+  void updateEmptyHints(); // after a frame: a MinIP side that shows nothing says why
+  void placeEmptyHints();
+
+protected:
+  void resizeEvent(QResizeEvent* event) override;
+
+private:
 
   Document* document_;
   VtkViewport* viewport_;
@@ -62,6 +72,8 @@ private:
   QComboBox* mode_[2];
   QLabel* time_[2];
   QWidget* rightHeader_;
+  QLabel* emptyHint_[2];
+  QTimer* emptyCheck_;
 };
 
 } // namespace voxlab

@@ -1,6 +1,7 @@
 #include "SessionEdit.h"
 
 #include "Document.h"
+#include "TransferPreset.h"
 
 #include <QCoreApplication>
 #include <QUndoStack>
@@ -53,8 +54,18 @@ void pushSessionEdit(QUndoStack* stack, Document* document, SessionPart part, co
 }
 
 bool applyPresetWithUndo(QUndoStack* stack, Document* document, const std::string& presetId) {
+  std::optional<TransferPreset> preset = lookupPreset(presetId);
+  if (!preset) return false;
+  // Applying a preset sets the whole technique: one without a technique of its own (CT skin and
+  // bone) means the default one, not whatever the last preset left (CT MIP's MIP).
+  if (!preset->mode) {
+    const SideSettings defaults;
+    preset->mode = defaults.mode;
+    preset->stepVoxels = defaults.stepVoxels;
+    preset->interactive = defaults.interactive;
+  }
   const Session before = document->session();
-  if (!document->applyPreset(presetId)) return false;
+  if (!document->applyPreset(*preset)) return false;
   stack->push(new SessionEdit(document, SessionPart::Whole, before, document->session(),
                               QCoreApplication::translate("voxlab", "Apply preset"), -1));
   return true;
