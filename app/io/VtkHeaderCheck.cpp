@@ -102,6 +102,12 @@ bool extentSize(const std::string& text, VolumeSize& size, std::string& error,
     error = "'" + text + "' is not six integers";
     return false;
   }
+  for (long long v : e) {
+    if (v < -(1LL << 31) || v > (1LL << 31)) { // VTK's extents are ints; also keeps e1 - e0 defined
+      error = "'" + text + "' holds " + std::to_string(v) + ", beyond an extent's range";
+      return false;
+    }
+  }
   size = volumeSize({e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1}, components, elem);
   error = size.error;
   return size.ok;
