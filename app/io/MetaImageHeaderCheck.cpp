@@ -43,7 +43,8 @@ bool slicePattern(const std::string& value, std::vector<std::string>& names, std
     error = "ElementDataFile pattern '" + pattern + "' must hold exactly one %d";
     return false;
   }
-  if (step <= 0 || last < first || (last - first) / step + 1 > kMaxSlicePattern) {
+  if (step <= 0 || last < first || first < -kMaxSlicePattern * 10 || last > kMaxSlicePattern * 10 ||
+      (last - first) / step + 1 > kMaxSlicePattern) {
     error = "ElementDataFile slice range '" + value + "' is empty or longer than " +
             std::to_string(kMaxSlicePattern) + " files";
     return false;
