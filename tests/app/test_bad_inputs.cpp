@@ -234,6 +234,26 @@ TEST_CASE("hostile VTK files are refused", "[app][bad-input][vtk]") {
   });
 }
 
+TEST_CASE("damaged compressed data is refused, not loaded as zeros", "[app][bad-input][decompress]") {
+  expectRefused({
+      {"NRRD gzip encoding over bytes that are not gzip", "gz.nrrd",
+       [](const fs::path& d) {
+         write(d / "gz.nrrd", nrrd("type: uchar\ndimension: 3\nsizes: 16 16 16\nencoding: gzip\n\n") + bytesOf(100));
+       },
+       "gzip"},
+      {"NIfTI.gz cut in half", "cut.nii.gz",
+       [](const fs::path& d) {
+         std::string volume = nifti({64, 64, 64}, 2, 8, 0);
+         for (int i = 0; i < 64 * 64 * 64; ++i) volume += static_cast<char>(i * 7919 % 251); // not compressible to nothing
+         writeGz(d / "whole.nii.gz", volume);
+         std::ifstream in(d / "whole.nii.gz", std::ios::binary);
+         const std::string gz((std::istreambuf_iterator<char>(in)), {});
+         write(d / "cut.nii.gz", gz.substr(0, gz.size() / 2));
+       },
+       "truncated"},
+  });
+}
+
 TEST_CASE("FIFOs, devices and links to them are refused without being opened", "[app][bad-input][special]") {
   std::vector<Hostile> cases;
   for (const char* name : {"pipe.fld", "pipe.nii", "pipe.mhd", "pipe.nrrd", "pipe.inv3", "pipe.vti", "pipe.vtk"}) {
