@@ -11,6 +11,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QSignalBlocker>
+#include <QStyle>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -25,7 +26,15 @@
 namespace voxlab {
 namespace {
 constexpr int kMapperChars = 9; // "VTK GPU r…" at the narrowest
-constexpr int kModeChars = 7;    // "composi…"
+
+// A picker as wide as its longest item when there is room, and down to `chars` characters
+// (plus its arrow) in a narrow window.
+void shrinkable(QComboBox* combo, int chars) {
+  combo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  combo->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  const int arrow = combo->style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 2 * combo->style()->pixelMetric(QStyle::PM_ComboBoxFrameWidth) + 8;
+  combo->setMinimumWidth(chars * combo->fontMetrics().averageCharWidth() + arrow);
+}
 } // namespace
 
 ComparisonView::ComparisonView(Document* document, QWidget* parent)
@@ -47,8 +56,9 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
     row->addWidget(mode_[i]);
     time_[i] = new QLabel(tr("—"), w);
     time_[i]->setObjectName(side == Side::Left ? "leftFrameTime" : "rightFrameTime");
-    // Its room comes from the stretch beside it, so a narrow window cuts the time, not the pickers.
-    time_[i]->setMinimumWidth(1);
+    // Room for any time, so the header does not jump as the numbers change.
+    time_[i]->setMinimumWidth(time_[i]->fontMetrics().horizontalAdvance(tr("9999.9 ms")));
+    time_[i]->setSizePolicy(QSizePolicy::Minimum, QSizePolicy::Preferred);
     row->addWidget(time_[i]);
     row->addStretch(1);
     return w;
@@ -121,8 +131,7 @@ QComboBox* ComparisonView::makeMapperCombo(Side side) {
   auto* combo = new QComboBox(this);
   combo->setObjectName(side == Side::Left ? "leftMapper" : "rightMapper");
   // Narrow windows shorten the label rather than widen the window; the full name is in the list.
-  combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  combo->setMinimumContentsLength(kMapperChars);
+  shrinkable(combo, kMapperChars);
   combo->setToolTip(side == Side::Left ? tr("The left view's mapper") : tr("The right view's mapper"));
   for (const auto& m : mapperCatalog()) {
     combo->addItem(QString::fromStdString(m.label), QString::fromStdString(m.id));
@@ -138,8 +147,7 @@ QComboBox* ComparisonView::makeMapperCombo(Side side) {
 QComboBox* ComparisonView::makeModeCombo(Side side) {
   auto* combo = new QComboBox(this);
   combo->setObjectName(side == Side::Left ? "leftMode" : "rightMode");
-  combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-  combo->setMinimumContentsLength(kModeChars);
+  combo->setSizeAdjustPolicy(QComboBox::AdjustToContents); // the mode names are short: always whole
   fillModeCombo(combo);
   connect(combo, &QComboBox::currentIndexChanged, this, [this, combo, side](int) {
     setMode(side, static_cast<core::RenderMode>(combo->currentData().toInt()));
