@@ -1,6 +1,7 @@
 #include "LevoyDock.h"
 
 #include "DockControls.h"
+#include "vtk/MapperCatalog.h"
 #include "Document.h"
 #include "LevoyTriangleEditor.h"
 #include "SessionEdit.h"
@@ -167,7 +168,13 @@ void LevoyDock::refresh() {
   color_->setEnabled(l.levoyColor.has_value());
   color_->setStyleSheet(QString("background-color: %1").arg(QColor::fromRgbF(color[0], color[1], color[2]).name()));
   const core::RenderMode m = planeSide_->currentData().toInt() == 0 ? s.mode : s.backMode;
-  useMode_->setEnabled(m != core::RenderMode::Levoy);
+  // A mapper without Levoy's mode (VTK's) would render the side composite: no button for it.
+  const MapperEntry* mapper = findMapper(s.mapper);
+  const bool canLevoy = !mapper || mapper->supports(core::RenderMode::Levoy);
+  useMode_->setEnabled(canLevoy && m != core::RenderMode::Levoy);
+  useMode_->setToolTip(canLevoy ? QString()
+                                : tr("%1 has no Levoy mode: pick VoxLab's ray caster for this side above the view")
+                                      .arg(QString::fromStdString(mapper->label)));
 }
 
 } // namespace voxlab

@@ -17,6 +17,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QPushButton>
 #include <QRadioButton>
 #include <QSettings>
 #include <QSpinBox>
@@ -56,7 +57,7 @@ void showActive(MainWindow& window, const QString& source) {
 }
 } // namespace
 
-TEST_CASE("the plane's per-side mode and transfer function are off, with the reason, for VTK sides", "[ui][gl][controls]") {
+TEST_CASE("the plane's per-side mode and transfer function, and Levoy's mode, are off with the reason for VTK sides", "[ui][gl][controls]") {
   testing::app();
   WindowOptions o;
   o.leftMapper = "voxlab";
@@ -81,6 +82,15 @@ TEST_CASE("the plane's per-side mode and transfer function are off, with the rea
   CHECK(hint->text().startsWith(why));
   CHECK_FALSE(hint->isHidden());
 
+  // The Levoy dock does not offer Levoy's mode to a side whose mapper has none.
+  auto* levoySide = child<QComboBox>(window, "levoySide");
+  auto* useLevoy = child<QPushButton>(window, "levoyUseMode");
+  CHECK(useLevoy->isEnabled());
+  QTest::keyClick(levoySide, Qt::Key_PageDown);
+  REQUIRE(levoySide->currentIndex() == 1);
+  CHECK_FALSE(useLevoy->isEnabled());
+  CHECK(useLevoy->toolTip().startsWith(QString::fromStdString(findMapper("fixedpoint")->label) + " has no Levoy mode"));
+
   // Our mapper on the right (Home: the first in the picker above the view) enables them.
   auto* rightMapper = child<QComboBox>(window, "rightMapper");
   REQUIRE(rightMapper->itemData(0).toString().toStdString() == "voxlab");
@@ -90,6 +100,7 @@ TEST_CASE("the plane's per-side mode and transfer function are off, with the rea
   CHECK(transfer->isEnabled());
   CHECK(mode->toolTip().isEmpty());
   CHECK(hint->isHidden());
+  CHECK(useLevoy->isEnabled());
 }
 
 TEST_CASE("linked sides take a mode picked above either view", "[ui][gl][controls]") {
