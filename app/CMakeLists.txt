@@ -16,6 +16,7 @@ add_library(voxlab_app STATIC
   SampleVolumes.cpp
   SceneSetup.cpp
   RayProbe.cpp
+  ReaderRun.cpp
   Session.cpp
   SideComparison.cpp
   SideSettings.cpp
