@@ -54,6 +54,9 @@ add_test(NAME cli.info.missing_file COMMAND voxlab info /nonexistent/volume.mhd)
 set_tests_properties(cli.info.missing_file PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.info.unsupported COMMAND voxlab info ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(cli.info.unsupported PROPERTIES WILL_FAIL TRUE)
+# Hostile files on the command line: exit code 2 and the file and reason in the message.
+add_test(NAME cli.info.bad_inputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_inputs.sh $<TARGET_FILE:voxlab>)
+set_tests_properties(cli.info.bad_inputs PROPERTIES TIMEOUT 60)
 add_test(NAME cli.render.fixedpoint
   COMMAND voxlab render --input generated:marschner-lobb:48 --mapper fixedpoint --size 160x120
           --frames 1 --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_render.png)
