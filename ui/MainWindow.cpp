@@ -84,6 +84,10 @@ void MainWindow::buildStatusBar() {
   cancel_->setVisible(false);
   connect(cancel_, &QPushButton::clicked, loader_, &AsyncLoader::cancel);
   frameTimes_ = new QLabel(this);
+  frameTimes_->setObjectName("frameTimes");
+  // Room for any pair of times, so the text is never cut while the status bar catches up.
+  frameTimes_->setMinimumWidth(frameTimes_->fontMetrics().horizontalAdvance(tr("left %1 ms · right %1 ms").arg("9999.9")));
+  frameTimes_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   statusBar()->addPermanentWidget(frameTimes_);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);

@@ -48,7 +48,9 @@ TransferFunctionDock::TransferFunctionDock(Document* document, QUndoStack* undo,
   editor_->setLogCounts(log_->isChecked());
   layout->addWidget(editor_, 1);
 
-  auto* numbers = new QHBoxLayout;
+  // Value and colour, then opacity: two short rows, so a wide data range (CT: -1024.000) does not
+  // widen the dock.
+  auto* numbers = new QGridLayout;
   position_ = new QDoubleSpinBox(body);
   position_->setObjectName("tfPosition");
   position_->setDecimals(3);
@@ -61,11 +63,12 @@ TransferFunctionDock::TransferFunctionDock(Document* document, QUndoStack* undo,
   opacity_->setKeyboardTracking(false);
   color_ = new QPushButton(tr("Colour…"), body);
   color_->setObjectName("tfColor");
-  numbers->addWidget(new QLabel(tr("Value"), body));
-  numbers->addWidget(position_, 1);
-  numbers->addWidget(new QLabel(tr("Opacity"), body));
-  numbers->addWidget(opacity_, 1);
-  numbers->addWidget(color_);
+  numbers->addWidget(new QLabel(tr("Value"), body), 0, 0);
+  numbers->addWidget(position_, 0, 1);
+  numbers->addWidget(color_, 0, 2);
+  numbers->addWidget(new QLabel(tr("Opacity"), body), 1, 0);
+  numbers->addWidget(opacity_, 1, 1);
+  numbers->setColumnStretch(1, 1);
   layout->addLayout(numbers);
 
   auto* presetRow = new QHBoxLayout;

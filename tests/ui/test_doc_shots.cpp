@@ -57,12 +57,15 @@ TEST_CASE("docs/ui.md screenshots", "[.docs]") {
 
   window.transferDock()->raise();
   window.settingsDock()->raise();
+  QApplication::processEvents(); // a raised tab lays out before it is grabbed
   save(window.grab().toImage(), dir, "window.png");
   save(window.transferDock()->grab().toImage(), dir, "dock-transfer-function.png");
   save(window.settingsDock()->grab().toImage(), dir, "dock-render-settings.png");
   window.levoyDock()->raise();
+  QApplication::processEvents();
   save(window.levoyDock()->grab().toImage(), dir, "dock-levoy.png");
   window.planeDock()->raise();
+  QApplication::processEvents();
   save(window.planeDock()->grab().toImage(), dir, "dock-cutting-plane.png");
 
   // The session of this view, for `voxlab render --session` (docs/ui.md shows the comparison).
