@@ -194,6 +194,7 @@ void ComparisonView::setMapper(Side side, const std::string& id) {
 void ComparisonView::setLayout(ViewLayout layout) {
   scene_->setLayout(layout);
   rightHeader_->setVisible(layout == ViewLayout::SideBySide);
+  emit layoutChanged(layout);
   render();
 }
 

@@ -49,6 +49,7 @@ public:
 signals:
   void mapperChanged(voxlab::Side side, const QString& id);
   void frameTimesChanged(double leftMs, double rightMs);
+  void layoutChanged(voxlab::ViewLayout layout);
 
 private:
   void applyDocument(); // mappers, properties and techniques of both sides from the document

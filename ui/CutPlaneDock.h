@@ -1,7 +1,7 @@
 #pragma once
 // Dock for the cutting plane: on/off, normal and offset (undoable), and per side of the view
 // and of the plane the mode, the iso value and colour and which transfer function applies.
-// The same plane is drawn and dragged in the left view by CutPlaneWidget.
+// The same plane is drawn and dragged in the 3D views by CutPlaneWidget.
 #include <QDockWidget>
 
 #include <functional>

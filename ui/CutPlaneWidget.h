@@ -1,10 +1,13 @@
 #pragma once
-// The cutting plane drawn in the left 3D view as vtkImplicitPlaneWidget2: drag the plane to move
-// it along its normal, drag the arrow to tilt it. It follows the document (dock edits, undo) and
-// pushes its own drags as undoable plane edits, one step per drag, at interactive quality.
+// The cutting plane drawn as vtkImplicitPlaneWidget2 in each 3D view whose mapper honours the
+// plane (the catalogue's cutPlane; the right view only side by side): drag the plane to move it
+// along its normal, drag the arrow to tilt it. Both follow the document (dock edits, undo) and
+// push their drags as undoable plane edits, one step per drag, at interactive quality.
 #include <QObject>
 
 #include <vtkSmartPointer.h>
+
+#include "vtk/ComparisonScene.h"
 
 class QUndoStack;
 class vtkImplicitPlaneRepresentation;
@@ -24,19 +27,19 @@ public:
   // The user's choice (View > Plane Widget); the widget shows only while the plane is on too.
   void setShown(bool shown);
   bool shown() const { return shown_; }
-  vtkImplicitPlaneWidget2* widget() const;
+  vtkImplicitPlaneWidget2* widget(Side side = Side::Left) const;
 
 private:
   void place();    // fits the widget to the volume's bounds
   void follow();   // document -> widget
-  void onDrag();   // widget -> document
+  void onDrag(int side); // widget -> document
   void volumeCentre(double c[3]) const;
 
   ComparisonView* view_;
   Document* document_;
   QUndoStack* undo_;
-  vtkSmartPointer<vtkImplicitPlaneRepresentation> rep_;
-  vtkSmartPointer<vtkImplicitPlaneWidget2> widget_;
+  vtkSmartPointer<vtkImplicitPlaneRepresentation> rep_[2]; // left, right view
+  vtkSmartPointer<vtkImplicitPlaneWidget2> widget_[2];
   bool shown_ = true;
   int dragKey_ = -1;
 };

@@ -1,11 +1,13 @@
 // Consistent controls (issue 11, item 7), driven with mouse and keys: the plane's per-side
 // controls are off for a mapper without the plane, "linked" holds for the pickers above the
-// views, the screenshot dialog offers each scope's own size, and file dialogs start in the
-// folder used last.
+// views, the screenshot dialog offers each scope's own size, file dialogs start in the folder
+// used last, and the plane widget is in each view that cuts.
 #include "ComparisonView.h"
+#include "CutPlaneWidget.h"
 #include "Document.h"
 #include "MainWindow.h"
 #include "ScreenshotDialog.h"
+#include "VtkViewport.h"
 #include "ui_test_helpers.h"
 #include "vtk/MapperCatalog.h"
 
@@ -24,6 +26,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QUndoStack>
+
+#include <vtkImplicitPlaneRepresentation.h>
+#include <vtkImplicitPlaneWidget2.h>
+#include <vtkRenderer.h>
 
 #include <functional>
 
@@ -198,4 +205,62 @@ TEST_CASE("file dialogs start in the folder the last one used", "[ui][gl][contro
   QTest::keyClick(&window, Qt::Key_O, Qt::ControlModifier);
   CHECK(QFileInfo(openDialogDir) == QFileInfo(second.path()));
   CHECK(QFileInfo(QSettings().value("lastDir").toString()) == QFileInfo(second.path()));
+}
+
+TEST_CASE("the plane widget is in each view whose mapper cuts, and a drag in the right view moves the plane", "[ui][gl][controls]") {
+  testing::app();
+  MainWindow window(testing::cpuWindowOptions()); // our ray caster on both sides
+  showActive(window, "generated:sphere:48");
+  Document* doc = window.document();
+  CutPlaneSettings plane;
+  plane.enabled = true;
+  plane.setNormal(1, 0, 1); // tilted towards the default camera, so the plane faces it
+  doc->setPlane(plane);
+  window.view()->grab(ScreenshotScope::WholeView); // renders, which builds the widgets' geometry
+  vtkImplicitPlaneWidget2* left = window.planeWidget()->widget(Side::Left);
+  vtkImplicitPlaneWidget2* right = window.planeWidget()->widget(Side::Right);
+  REQUIRE(left->GetEnabled() == 1);
+  REQUIRE(right->GetEnabled() == 1);
+
+  // Press on the plane in the right view, off its centre (which holds the normal's handles), drag.
+  auto* rep = vtkImplicitPlaneRepresentation::SafeDownCast(right->GetRepresentation());
+  REQUIRE(rep != nullptr);
+  double origin[3];
+  rep->GetOrigin(origin);
+  vtkRenderer* renderer = window.view()->scene().renderer(Side::Right);
+  const double onPlane[4] = {origin[0] - 6.0, origin[1] + 8.0, origin[2] + 6.0, 1.0};
+  renderer->SetWorldPoint(onPlane);
+  renderer->WorldToDisplay();
+  double display[3];
+  renderer->GetDisplayPoint(display);
+  VtkViewport* viewport = window.view()->viewport();
+  const double dpr = viewport->devicePixelRatioF();
+  const QPoint press(static_cast<int>(display[0] / dpr), static_cast<int>(viewport->height() - display[1] / dpr));
+  REQUIRE(press.x() > viewport->width() / 2); // in the right view
+  QTest::mousePress(viewport, Qt::LeftButton, {}, press);
+  QTest::mouseMove(viewport, press + QPoint(20, 0));
+  QTest::mouseMove(viewport, press + QPoint(40, 0));
+  QTest::mouseRelease(viewport, Qt::LeftButton, {}, press + QPoint(40, 0));
+  const double offset = doc->session().plane.offset;
+  CHECK(offset != 0.0);
+  CHECK(window.undoStack()->count() == 1);
+  // The left view's widget shows the moved plane too.
+  double leftOrigin[3], rightOrigin[3];
+  vtkImplicitPlaneRepresentation::SafeDownCast(left->GetRepresentation())->GetOrigin(leftOrigin);
+  rep->GetOrigin(rightOrigin);
+  for (int a = 0; a < 3; ++a) CHECK_THAT(leftOrigin[a], Catch::Matchers::WithinAbs(rightOrigin[a], 1e-6));
+
+  // VTK's smart mapper on the right (End: the last in its picker) ignores the plane: no widget there.
+  auto* rightMapper = child<QComboBox>(window, "rightMapper");
+  QTest::keyClick(rightMapper, Qt::Key_End);
+  REQUIRE_FALSE(findMapper(doc->session().sides[1].mapper)->cutPlane);
+  CHECK(right->GetEnabled() == 0);
+  CHECK(left->GetEnabled() == 1);
+  // Ours again, then one view (Ctrl+1): the right widget goes with the right view.
+  QTest::keyClick(rightMapper, Qt::Key_Home);
+  CHECK(right->GetEnabled() == 1);
+  QTest::keyClick(&window, Qt::Key_1, Qt::ControlModifier);
+  REQUIRE(window.view()->layout() == ViewLayout::Single);
+  CHECK(right->GetEnabled() == 0);
+  CHECK(left->GetEnabled() == 1);
 }
