@@ -2,6 +2,8 @@
 // most 1024 px, every dock tab shows its whole title, and showing a dock never resizes the
 // window. Needs a window manager-free X server (Xvfb): sizes are what Qt computes.
 #include "ComparisonDock.h"
+#include "CutPlaneDock.h"
+#include "LevoyDock.h"
 #include "MainWindow.h"
 #include "TransferFunctionDock.h"
 #include "ui_test_helpers.h"
@@ -11,6 +13,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QTabBar>
 #include <QTest>
@@ -40,6 +43,34 @@ QString dockSizes(MainWindow& w) {
   return s;
 }
 } // namespace
+
+// No shown dock scrolls sideways: at the window's size every dock's contents fit its width.
+static void checkNoSidewaysScrolling(MainWindow& w) {
+  for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
+    auto* scroll = qobject_cast<QScrollArea*>(d->widget());
+    if (!d->isVisible() || !scroll || d->visibleRegion().isEmpty()) continue;
+    INFO(d->objectName().toStdString() << " " << d->width() << " px, contents need "
+                                       << scroll->widget()->minimumSizeHint().width());
+    CHECK_FALSE(scroll->horizontalScrollBar()->isVisible());
+  }
+}
+
+TEST_CASE("at 1280x800 with the default data no dock scrolls sideways", "[ui][gl][layout]") {
+  testing::app();
+  forgetLayout();
+  MainWindow window(testing::cpuWindowOptions());
+  REQUIRE(testing::showAndLoad(window, {1280, 800}, QString())); // the head CT, or Marschner-Lobb
+  QApplication::processEvents();
+  checkNoSidewaysScrolling(window);
+  for (QDockWidget* d : {static_cast<QDockWidget*>(window.planeDock()), static_cast<QDockWidget*>(window.levoyDock()),
+                         static_cast<QDockWidget*>(window.comparisonDock())}) {
+    d->toggleViewAction()->setChecked(false);
+    d->toggleViewAction()->trigger(); // shown and raised, as from View > Docks
+    QApplication::processEvents();
+    checkNoSidewaysScrolling(window);
+  }
+  CHECK(window.size() == QSize(1280, 800));
+}
 
 TEST_CASE("the window with its default docks fits 1280x800 and docks do not resize it", "[ui][gl][layout]") {
   testing::app();
