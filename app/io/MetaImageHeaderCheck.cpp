@@ -96,6 +96,11 @@ HeaderCheck checkMetaImageHeader(const std::string& path) {
   if (!size.ok) return headerRefused("DimSize " + keys["dimsize"] + ": " + size.error);
 
   const bool compressed = lower(keys["compresseddata"]) == "true";
+  // metaio allocates CompressedDataSize bytes for the compressed stream before reading it.
+  long long compressedSize = 0;
+  if (keys.count("compresseddatasize") &&
+      (!parseInteger(keys["compresseddatasize"], compressedSize) || compressedSize < 0))
+    return headerRefused("CompressedDataSize = " + keys["compresseddatasize"] + " is not a byte count");
   const bool binary = !keys.count("binarydata") || lower(keys["binarydata"]) == "true";
   long long headerSize = 0;
   if (keys.count("headersize") && (!parseInteger(keys["headersize"], headerSize) || headerSize < -1))
@@ -115,6 +120,9 @@ HeaderCheck checkMetaImageHeader(const std::string& path) {
       return headerRefused("truncated data: " + bytesText(available) + " after the header, " +
                            bytesText(size.bytes) + " promised");
     if (available == 0) return headerRefused("no data after the header");
+    if (compressed && static_cast<std::uint64_t>(compressedSize) > available)
+      return headerRefused("CompressedDataSize " + std::to_string(compressedSize) + " is more than the " +
+                           bytesText(available) + " after the header");
     return headerOk(size.bytes);
   }
   if (dataFile.find(' ') != std::string::npos) {
@@ -135,6 +143,9 @@ HeaderCheck checkMetaImageHeader(const std::string& path) {
     return headerRefused("truncated data: " + names.front() + (names.size() > 1 ? " and the other slices hold " : " holds ") +
                          bytesText(total) + " of the " + bytesText(size.bytes) + " its header promises");
   if (total == 0) return headerRefused("its data file " + names.front() + " is empty");
+  if (compressed && static_cast<std::uint64_t>(compressedSize) > total)
+    return headerRefused("CompressedDataSize " + std::to_string(compressedSize) + " is more than the " +
+                         bytesText(total) + " in " + names.front());
   return headerOk(size.bytes);
 }
 

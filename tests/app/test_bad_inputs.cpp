@@ -108,6 +108,12 @@ TEST_CASE("hostile MetaImage headers are refused", "[app][bad-input][metaimage]"
       {"header line of 100000 characters", "long.mhd",
        [](const fs::path& d) { write(d / "long.mhd", "NDims = 3\nDimSize = " + std::string(100000, '1') + "\n"); },
        "longer than 4096 characters"},
+      {"CompressedDataSize of 50 GB in a 200-byte file (metaio allocates it)", "csize.mha",
+       [](const fs::path& d) {
+         write(d / "csize.mha", "NDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nCompressedData = True\n"
+                                "CompressedDataSize = 50000000000\nElementDataFile = LOCAL\n" + bytesOf(100));
+       },
+       "CompressedDataSize 50000000000 is more than the 100 bytes after the header"},
       {"slice pattern over the whole 64-bit range", "range.mhd",
        [](const fs::path& d) { write(d / "range.mhd", mhd("2 2 2", "s%d -9000000000000000000 9000000000000000000 1")); },
        "longer than 100000 files"},
