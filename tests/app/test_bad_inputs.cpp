@@ -349,3 +349,22 @@ TEST_CASE("an error VTK reports while reading becomes the refusal", "[app][bad-i
                           Contains("Zlib error while uncompressing data"));
 }
 
+
+TEST_CASE("std::bad_alloc inside a VTK reader becomes the refusal", "[app][bad-input][exception]") {
+  // A compressed VTI whose block header claims 2^58 blocks: vtkXMLDataParser news an array of
+  // 2^58 sizes, which throws before touching memory. loadVolume's boundary catches it.
+  expectRefused({{"VTI compressed block count of 2^58", "blocks.vti",
+                  [](const fs::path& d) {
+                    std::string header =
+                        "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\""
+                        " header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n"
+                        "<ImageData WholeExtent=\"0 3 0 3 0 3\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+                        "<Piece Extent=\"0 3 0 3 0 3\">\n<PointData Scalars=\"s\">\n"
+                        "<DataArray type=\"UInt8\" Name=\"s\" format=\"appended\" offset=\"0\"/>\n"
+                        "</PointData>\n</Piece>\n</ImageData>\n<AppendedData encoding=\"raw\">\n_";
+                    const std::uint64_t words[3] = {1ull << 58, 64, 64};
+                    header.append(reinterpret_cast<const char*>(words), sizeof words);
+                    write(d / "blocks.vti", header + std::string(64, '\0') + "\n</AppendedData>\n</VTKFile>\n");
+                  },
+                  "out of memory while reading it"}});
+}
