@@ -31,6 +31,9 @@ add_library(voxlab_app STATIC
   ${PROJECT_SOURCE_DIR}/data/presets.qrc)
 set_target_properties(voxlab_app PROPERTIES AUTORCC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(voxlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The version of project() for --version and Help > About: Version.h, generated.
+configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/Version.h @ONLY)
+target_include_directories(voxlab_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(voxlab_app
   PUBLIC voxlab_io voxlab_vtk voxlab_core Qt6::Core Qt6::Concurrent VTK::DICOM
   PRIVATE Qt6::Gui voxlab_warnings)

@@ -4,6 +4,7 @@
 #include "CliArgs.h"
 #include "SpeedBench.h"
 #include "TransferPreset.h"
+#include "Version.h"
 #include "VolumeInfo.h"
 #include "vtk/MapperCatalog.h"
 
@@ -76,8 +77,6 @@ int fail(const std::string& message) {
 } // namespace cli
 
 namespace {
-
-constexpr const char* kVersion = "0.1.0";
 
 std::string modeNameList() {
   std::string s;
@@ -170,7 +169,7 @@ Dispatch dispatchCommand(const std::vector<std::string>& args, std::ostream& out
     return d;
   }
   if (!args.empty() && args[0] == "--version") {
-    out << "voxlab " << kVersion << "\n";
+    out << "voxlab " << VOXLAB_VERSION << "\n";
     d.exitCode = 0;
     return d;
   }

@@ -1,6 +1,7 @@
 // voxlab: the viewer, and the headless subcommands of Cli.h (info, render, bench ...).
 #include "Cli.h"
 #include "MainWindow.h"
+#include "Version.h"
 #include "VtkViewport.h"
 
 #include <QApplication>
@@ -67,7 +68,7 @@ int runViewer(int argc, char** argv, const voxlab::ViewerArgs& args) {
   QApplication app(argc, argv);
   QApplication::setOrganizationName("VoxLab");
   QApplication::setApplicationName("VoxLab");
-  QApplication::setApplicationVersion("0.1.0");
+  QApplication::setApplicationVersion(VOXLAB_VERSION);
   voxlab::MainWindow window(options);
   window.show();
   if (!options.screenshot.isEmpty()) {

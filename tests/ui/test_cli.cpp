@@ -5,6 +5,7 @@
 #include "ComparisonView.h"
 #include "MainWindow.h"
 #include "AccuracyStudy.h"
+#include "Version.h"
 #include "ui_test_helpers.h"
 #include "vtk/MapperCatalog.h"
 
@@ -77,7 +78,10 @@ TEST_CASE("voxlab --help lists every subcommand and the viewer's options", "[cli
   }
   CHECK(r.out.find("bench accuracy") != std::string::npos);
   CHECK(dispatch({"--single", "--help"}).out == r.out);
-  CHECK(*dispatch({"--version"}).d.exitCode == 0);
+  const Run version = dispatch({"--version"});
+  CHECK(*version.d.exitCode == 0);
+  CHECK(version.out == std::string("voxlab ") + VOXLAB_VERSION + "\n"); // project(VoxLab VERSION ...)
+  CHECK(std::string(VOXLAB_VERSION).find('.') != std::string::npos);
 }
 
 TEST_CASE("the viewer rejects bad --left/--right/--left-mode/--right-mode with render's messages", "[cli]") {
