@@ -174,6 +174,8 @@ TEST_CASE("file dialogs start in the folder the last one used", "[ui][gl][contro
   REQUIRE(first.isValid());
   REQUIRE(second.isValid());
   QSettings().setValue("lastDir", first.path());
+  // Qt's own dialogs, which the test can find and answer, whatever platform theme is around.
+  QCoreApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
   MainWindow window(testing::cpuWindowOptions());
   showActive(window, "generated:sphere:24");
 
