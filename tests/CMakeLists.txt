@@ -34,7 +34,8 @@ voxlab_test(voxlab_io_tests
 voxlab_test(voxlab_app_tests
   SOURCES app/test_loader.cpp app/test_presets.cpp app/test_transfer_function.cpp app/test_session.cpp
           app/test_gradient_histogram.cpp app/test_document.cpp app/test_accuracy_study.cpp
-          app/test_bad_inputs.cpp app/test_limits.cpp
+          app/test_bad_inputs.cpp app/test_limits.cpp app/test_async_loader.cpp
+          app/test_vtk_message_capture.cpp app/test_valid_inputs.cpp
   LIBS voxlab_app ZLIB::ZLIB LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
@@ -42,7 +43,8 @@ voxlab_test(voxlab_render_tests
   LIBS voxlab_app LABELS "gl")
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp
-          ui/test_cli.cpp
+          ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp
+          ui/test_first_sight.cpp
   LIBS voxlab_ui Qt6::Test LABELS "gl;ui")
 
 # The command line, end to end.
@@ -52,6 +54,9 @@ add_test(NAME cli.info.missing_file COMMAND voxlab info /nonexistent/volume.mhd)
 set_tests_properties(cli.info.missing_file PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.info.unsupported COMMAND voxlab info ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(cli.info.unsupported PROPERTIES WILL_FAIL TRUE)
+# Hostile files on the command line: exit code 2 and the file and reason in the message.
+add_test(NAME cli.info.bad_inputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_inputs.sh $<TARGET_FILE:voxlab>)
+set_tests_properties(cli.info.bad_inputs PROPERTIES TIMEOUT 60)
 add_test(NAME cli.render.fixedpoint
   COMMAND voxlab render --input generated:marschner-lobb:48 --mapper fixedpoint --size 160x120
           --frames 1 --out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_render.png)

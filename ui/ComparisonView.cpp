@@ -11,6 +11,8 @@
 #include <QImage>
 #include <QLabel>
 #include <QSignalBlocker>
+#include <QStyle>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <vtkCamera.h>
@@ -18,7 +20,22 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
+#include <cstdlib>
+
 namespace voxlab {
+namespace {
+constexpr int kMapperChars = 9; // "VTK GPU r…" at the narrowest
+
+// A picker as wide as its longest item when there is room, and down to `chars` characters
+// (plus its arrow) in a narrow window.
+void shrinkable(QComboBox* combo, int chars) {
+  combo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  combo->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  const int arrow = combo->style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 2 * combo->style()->pixelMetric(QStyle::PM_ComboBoxFrameWidth) + 8;
+  combo->setMinimumWidth(chars * combo->fontMetrics().averageCharWidth() + arrow);
+}
+} // namespace
 
 ComparisonView::ComparisonView(Document* document, QWidget* parent)
     : QWidget(parent), document_(document) {
@@ -33,14 +50,15 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
     auto* row = new QHBoxLayout(w);
     row->setContentsMargins(0, 0, 0, 0);
     const int i = static_cast<int>(side);
-    row->addWidget(new QLabel(side == Side::Left ? tr("Left:") : tr("Right:"), w));
     combo_[i] = makeMapperCombo(side);
     row->addWidget(combo_[i]);
     mode_[i] = makeModeCombo(side);
     row->addWidget(mode_[i]);
     time_[i] = new QLabel(tr("—"), w);
     time_[i]->setObjectName(side == Side::Left ? "leftFrameTime" : "rightFrameTime");
-    time_[i]->setMinimumWidth(110);
+    // Room for any time, so the header does not jump as the numbers change.
+    time_[i]->setMinimumWidth(time_[i]->fontMetrics().horizontalAdvance(tr("9999.9 ms")));
+    time_[i]->setSizePolicy(QSizePolicy::Minimum, QSizePolicy::Preferred);
     row->addWidget(time_[i]);
     row->addStretch(1);
     return w;
@@ -56,6 +74,23 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
   layout->addWidget(viewport_, 1);
 
   connect(viewport_, &VtkViewport::frameRendered, this, &ComparisonView::updateTimes);
+  for (int i = 0; i < 2; ++i) {
+    emptyHint_[i] = new QLabel(tr("This MinIP is empty: the smallest value on every ray is one the transfer "
+                                  "function makes transparent (here the air around the data). Use MIP, or "
+                                  "give low values some opacity."),
+                               viewport_);
+    emptyHint_[i]->setObjectName(i == 0 ? "leftEmptyHint" : "rightEmptyHint");
+    emptyHint_[i]->setWordWrap(true);
+    emptyHint_[i]->setAlignment(Qt::AlignCenter);
+    emptyHint_[i]->setStyleSheet("color: #e8e8e8; background: rgba(40, 44, 52, 210); padding: 8px; border-radius: 4px;");
+    emptyHint_[i]->hide();
+  }
+  // The frame is looked at once the paint that showed it is over (grabbing inside it recurses).
+  emptyCheck_ = new QTimer(this);
+  emptyCheck_->setSingleShot(true);
+  emptyCheck_->setInterval(0);
+  connect(emptyCheck_, &QTimer::timeout, this, &ComparisonView::updateEmptyHints);
+  connect(viewport_, &VtkViewport::frameRendered, emptyCheck_, qOverload<>(&QTimer::start));
   connect(document_, &Document::volumeChanged, this, &ComparisonView::onVolumeChanged);
   connect(document_, &Document::propertyChanged, this, &ComparisonView::applyDocument);
   applyDocument();
@@ -95,6 +130,9 @@ ComparisonView::~ComparisonView() = default;
 QComboBox* ComparisonView::makeMapperCombo(Side side) {
   auto* combo = new QComboBox(this);
   combo->setObjectName(side == Side::Left ? "leftMapper" : "rightMapper");
+  // Narrow windows shorten the label rather than widen the window; the full name is in the list.
+  shrinkable(combo, kMapperChars);
+  combo->setToolTip(side == Side::Left ? tr("The left view's mapper") : tr("The right view's mapper"));
   for (const auto& m : mapperCatalog()) {
     combo->addItem(QString::fromStdString(m.label), QString::fromStdString(m.id));
     combo->setItemData(combo->count() - 1, QString::fromStdString(m.description), Qt::ToolTipRole);
@@ -109,6 +147,7 @@ QComboBox* ComparisonView::makeMapperCombo(Side side) {
 QComboBox* ComparisonView::makeModeCombo(Side side) {
   auto* combo = new QComboBox(this);
   combo->setObjectName(side == Side::Left ? "leftMode" : "rightMode");
+  combo->setSizeAdjustPolicy(QComboBox::AdjustToContents); // the mode names are short: always whole
   fillModeCombo(combo);
   connect(combo, &QComboBox::currentIndexChanged, this, [this, combo, side](int) {
     setMode(side, static_cast<core::RenderMode>(combo->currentData().toInt()));
@@ -117,10 +156,17 @@ QComboBox* ComparisonView::makeModeCombo(Side side) {
 }
 
 void ComparisonView::setMode(Side side, core::RenderMode mode) {
-  SideSettings s = document_->session().sides[static_cast<std::size_t>(side)];
-  if (s.mode != mode) {
-    s.mode = mode;
-    document_->setSide(static_cast<int>(side), s); // comes back through applyDocument
+  // Linked sides (render settings dock) take the mode together, from either picker.
+  Session s = document_->session();
+  bool changed = false;
+  for (int i = 0; i < 2; ++i) {
+    if ((i == static_cast<int>(side) || s.linked) && s.side(i).mode != mode) {
+      s.side(i).mode = mode;
+      changed = true;
+    }
+  }
+  if (changed) {
+    document_->setSession(s); // comes back through applyDocument
   }
 }
 
@@ -148,6 +194,7 @@ void ComparisonView::setMapper(Side side, const std::string& id) {
 void ComparisonView::setLayout(ViewLayout layout) {
   scene_->setLayout(layout);
   rightHeader_->setVisible(layout == ViewLayout::SideBySide);
+  emit layoutChanged(layout);
   render();
 }
 
@@ -207,6 +254,60 @@ void ComparisonView::updateTimes() {
     time_[i]->setText(tr("%1 ms").arg(ms[i], 0, 'f', 1));
   }
   emit frameTimesChanged(ms[0], scene_->layout() == ViewLayout::SideBySide ? ms[1] : 0.0);
+}
+
+namespace {
+// True when the middle of `side` (its centre half, clear of the labels along the bottom) has
+// hardly a pixel that differs from the background seen in its top-left corner.
+bool looksEmpty(const QImage& image, const QRect& side) {
+  constexpr int kTolerance = 12;           // 8-bit levels per channel
+  constexpr double kMaxDifferent = 0.002;  // of the pixels looked at
+  const QRect middle(side.x() + side.width() / 4, side.y() + side.height() / 4, side.width() / 2, side.height() / 2);
+  const QRgb bg = image.pixel(side.x() + 2, side.y() + 2);
+  int different = 0, looked = 0;
+  for (int y = middle.top(); y <= middle.bottom(); y += 2) {
+    for (int x = middle.left(); x <= middle.right(); x += 2, ++looked) {
+      const QRgb p = image.pixel(x, y);
+      different += std::max({std::abs(qRed(p) - qRed(bg)), std::abs(qGreen(p) - qGreen(bg)),
+                             std::abs(qBlue(p) - qBlue(bg))}) > kTolerance;
+    }
+  }
+  return looked > 0 && different <= kMaxDifferent * looked;
+}
+} // namespace
+
+void ComparisonView::updateEmptyHints() {
+  const bool both = scene_->layout() == ViewLayout::SideBySide;
+  bool minip[2];
+  for (int i = 0; i < 2; ++i) {
+    minip[i] = (i == 0 || both) && scene_->technique(static_cast<Side>(i)).mode == core::RenderMode::MinIp;
+  }
+  QImage frame;
+  if ((minip[0] || minip[1]) && document_->hasVolume()) frame = viewport_->grabFramebuffer();
+  const int half = frame.width() / 2;
+  for (int i = 0; i < 2; ++i) {
+    const QRect side = !both ? frame.rect() : i == 0 ? QRect(0, 0, half, frame.height())
+                                                     : QRect(half, 0, frame.width() - half, frame.height());
+    emptyHint_[i]->setVisible(minip[i] && !frame.isNull() && looksEmpty(frame, side));
+  }
+  placeEmptyHints();
+}
+
+void ComparisonView::placeEmptyHints() {
+  const bool both = scene_->layout() == ViewLayout::SideBySide;
+  const int w = both ? viewport_->width() / 2 : viewport_->width();
+  for (int i = 0; i < 2; ++i) {
+    const int width = std::min(w - 24, 420);
+    emptyHint_[i]->setFixedWidth(std::max(width, 80));
+    emptyHint_[i]->adjustSize();
+    const int x0 = (i == 1 && both ? w : 0) + (w - emptyHint_[i]->width()) / 2;
+    emptyHint_[i]->move(x0, (viewport_->height() - emptyHint_[i]->height()) / 2);
+  }
+}
+
+void ComparisonView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  placeEmptyHints();
 }
 
 QImage ComparisonView::grab(ScreenshotScope scope) {

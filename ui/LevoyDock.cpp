@@ -1,6 +1,7 @@
 #include "LevoyDock.h"
 
 #include "DockControls.h"
+#include "vtk/MapperCatalog.h"
 #include "Document.h"
 #include "LevoyTriangleEditor.h"
 #include "SessionEdit.h"
@@ -22,8 +23,9 @@
 namespace voxlab {
 
 LevoyDock::LevoyDock(Document* document, QUndoStack* undo, QWidget* parent)
-    : QDockWidget(tr("Levoy 2D transfer function"), parent), document_(document), undo_(undo) {
+    : QDockWidget(parent), document_(document), undo_(undo) {
   setObjectName("LevoyDock");
+  setDockTitles(this, tr("Levoy"), tr("Levoy 2D transfer function"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
   auto* top = new QHBoxLayout;
@@ -56,7 +58,8 @@ LevoyDock::LevoyDock(Document* document, QUndoStack* undo, QWidget* parent)
   auto* colorRow = new QHBoxLayout;
   color_ = new QPushButton(tr("Colour…"), body);
   color_->setObjectName("levoyColor");
-  autoColor_ = new QCheckBox(tr("from the transfer function"), body);
+  autoColor_ = new QCheckBox(tr("auto"), body);
+  autoColor_->setToolTip(tr("The transfer function's colour at the apex"));
   autoColor_->setObjectName("levoyAutoColor");
   colorRow->addWidget(color_);
   colorRow->addWidget(autoColor_);
@@ -68,7 +71,7 @@ LevoyDock::LevoyDock(Document* document, QUndoStack* undo, QWidget* parent)
   useMode_ = new QPushButton(tr("Render this side in Levoy mode"), body);
   useMode_->setObjectName("levoyUseMode");
   layout->addWidget(useMode_);
-  setWidget(body);
+  setScrollingWidget(this, body);
 
   connect(side_, &QComboBox::currentIndexChanged, this, &LevoyDock::refresh);
   connect(planeSide_, &QComboBox::currentIndexChanged, this, &LevoyDock::refresh);
@@ -165,7 +168,13 @@ void LevoyDock::refresh() {
   color_->setEnabled(l.levoyColor.has_value());
   color_->setStyleSheet(QString("background-color: %1").arg(QColor::fromRgbF(color[0], color[1], color[2]).name()));
   const core::RenderMode m = planeSide_->currentData().toInt() == 0 ? s.mode : s.backMode;
-  useMode_->setEnabled(m != core::RenderMode::Levoy);
+  // A mapper without Levoy's mode (VTK's) would render the side composite: no button for it.
+  const MapperEntry* mapper = findMapper(s.mapper);
+  const bool canLevoy = !mapper || mapper->supports(core::RenderMode::Levoy);
+  useMode_->setEnabled(canLevoy && m != core::RenderMode::Levoy);
+  useMode_->setToolTip(canLevoy ? QString()
+                                : tr("%1 has no Levoy mode: pick VoxLab's ray caster for this side above the view")
+                                      .arg(QString::fromStdString(mapper->label)));
 }
 
 } // namespace voxlab

@@ -23,19 +23,6 @@ using Catch::Matchers::Contains;
 namespace {
 constexpr std::uint64_t kMemoryBound = 64ull << 20;
 
-struct Folder {
-  fs::path path;
-  Folder() {
-    static int n = 0;
-    path = fs::temp_directory_path() / ("voxlab_bad_" + std::to_string(getpid()) + "_" + std::to_string(n++));
-    fs::create_directories(path);
-  }
-  ~Folder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
 struct Hostile {
   const char* what;   // the class of input, for the report
   std::string file;   // the file (or folder) handed to loadVolume, inside the temp folder
@@ -121,6 +108,15 @@ TEST_CASE("hostile MetaImage headers are refused", "[app][bad-input][metaimage]"
       {"header line of 100000 characters", "long.mhd",
        [](const fs::path& d) { write(d / "long.mhd", "NDims = 3\nDimSize = " + std::string(100000, '1') + "\n"); },
        "longer than 4096 characters"},
+      {"CompressedDataSize of 50 GB in a 200-byte file (metaio allocates it)", "csize.mha",
+       [](const fs::path& d) {
+         write(d / "csize.mha", "NDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nCompressedData = True\n"
+                                "CompressedDataSize = 50000000000\nElementDataFile = LOCAL\n" + bytesOf(100));
+       },
+       "CompressedDataSize 50000000000 is more than the 100 bytes after the header"},
+      {"slice pattern over the whole 64-bit range", "range.mhd",
+       [](const fs::path& d) { write(d / "range.mhd", mhd("2 2 2", "s%d -9000000000000000000 9000000000000000000 1")); },
+       "longer than 100000 files"},
       {"slice pattern with a second conversion", "pattern.mhd",
        [](const fs::path& d) { write(d / "pattern.mhd", mhd("2 2 2", "s%d%s 1 2 1")); },
        "exactly one %d"},
@@ -218,6 +214,9 @@ TEST_CASE("hostile VTK files are refused", "[app][bad-input][vtk]") {
       {"VTI huge extent", "huge.vti",
        [](const fs::path& d) { write(d / "huge.vti", vti("0 2000000000 0 2000000000 0 2000000000")); },
        "more voxels than any volume may hold"},
+      {"VTI extent beyond int (e1 - e0 would overflow)", "wide.vti",
+       [](const fs::path& d) { write(d / "wide.vti", vti("-9000000000000000000 9000000000000000000 0 1 0 1")); },
+       "beyond an extent's range"},
       {"VTI inverted extent", "inverted.vti", [](const fs::path& d) { write(d / "inverted.vti", vti("0 -5 0 3 0 3")); },
        "dimension 1 is -4"},
       {"VTI non-numeric extent", "text.vti", [](const fs::path& d) { write(d / "text.vti", vti("0 a 0 3 0 3")); },
@@ -241,6 +240,26 @@ TEST_CASE("hostile VTK files are refused", "[app][bad-input][vtk]") {
   });
 }
 
+TEST_CASE("damaged compressed data is refused, not loaded as zeros", "[app][bad-input][decompress]") {
+  expectRefused({
+      {"NRRD gzip encoding over bytes that are not gzip", "gz.nrrd",
+       [](const fs::path& d) {
+         write(d / "gz.nrrd", nrrd("type: uchar\ndimension: 3\nsizes: 16 16 16\nencoding: gzip\n\n") + bytesOf(100));
+       },
+       "gzip"},
+      {"NIfTI.gz cut in half", "cut.nii.gz",
+       [](const fs::path& d) {
+         std::string volume = nifti({64, 64, 64}, 2, 8, 0);
+         for (int i = 0; i < 64 * 64 * 64; ++i) volume += static_cast<char>(i * 7919 % 251); // not compressible to nothing
+         writeGz(d / "whole.nii.gz", volume);
+         std::ifstream in(d / "whole.nii.gz", std::ios::binary);
+         const std::string gz((std::istreambuf_iterator<char>(in)), {});
+         write(d / "cut.nii.gz", gz.substr(0, gz.size() / 2));
+       },
+       "truncated"},
+  });
+}
+
 TEST_CASE("FIFOs, devices and links to them are refused without being opened", "[app][bad-input][special]") {
   std::vector<Hostile> cases;
   for (const char* name : {"pipe.fld", "pipe.nii", "pipe.mhd", "pipe.nrrd", "pipe.inv3", "pipe.vti", "pipe.vtk"}) {
@@ -259,6 +278,16 @@ TEST_CASE("FIFOs, devices and links to them are refused without being opened", "
                    },
                    "1 entries that are not regular files skipped"});
   expectRefused(cases);
+}
+
+TEST_CASE("a folder scan for DICOM stops at its file limit and says so", "[app][bad-input][dicom-scan]") {
+  // `voxlab info /` walked 26 000 files; the scan stops after 20 000 within 4 folder levels.
+  expectRefused({{"folder with 20001 files", "many",
+                  [](const fs::path& d) {
+                    fs::create_directories(d / "many" / "a");
+                    for (int i = 0; i <= 20000; ++i) write(d / "many" / "a" / std::to_string(i), "");
+                  },
+                  "holds more than 20000 files within 4 folder levels"}});
 }
 
 TEST_CASE("a volume larger than the memory budget is refused before it is read", "[app][bad-input][budget]") {
@@ -314,6 +343,28 @@ TEST_CASE("an error VTK reports while reading becomes the refusal", "[app][bad-i
   const LoadResult r = loadVolume(path.string());
   INFO(r.error);
   CHECK_FALSE(r.ok);
-  CHECK_THAT(r.error, Contains("damaged.vti"));
-  CHECK(r.error.size() > std::string("cannot open '" + path.string() + "': ").size() + 5);
+  // The reader's own error, and what its zlib compressor printed through vtkOutputWindow
+  // (caught by VtkMessageCapture, not printed).
+  CHECK_THAT(r.error, Contains("damaged.vti") && Contains("Error reading extent 0 31 0 31 0 31") &&
+                          Contains("Zlib error while uncompressing data"));
+}
+
+
+TEST_CASE("std::bad_alloc inside a VTK reader becomes the refusal", "[app][bad-input][exception]") {
+  // A compressed VTI whose block header claims 2^58 blocks: vtkXMLDataParser news an array of
+  // 2^58 sizes, which throws before touching memory. loadVolume's boundary catches it.
+  expectRefused({{"VTI compressed block count of 2^58", "blocks.vti",
+                  [](const fs::path& d) {
+                    std::string header =
+                        "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\""
+                        " header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n"
+                        "<ImageData WholeExtent=\"0 3 0 3 0 3\" Origin=\"0 0 0\" Spacing=\"1 1 1\">\n"
+                        "<Piece Extent=\"0 3 0 3 0 3\">\n<PointData Scalars=\"s\">\n"
+                        "<DataArray type=\"UInt8\" Name=\"s\" format=\"appended\" offset=\"0\"/>\n"
+                        "</PointData>\n</Piece>\n</ImageData>\n<AppendedData encoding=\"raw\">\n_";
+                    const std::uint64_t words[3] = {1ull << 58, 64, 64};
+                    header.append(reinterpret_cast<const char*>(words), sizeof words);
+                    write(d / "blocks.vti", header + std::string(64, '\0') + "\n</AppendedData>\n</VTKFile>\n");
+                  },
+                  "out of memory while reading it"}});
 }
