@@ -1,5 +1,5 @@
 // The first crossing of the iso value, one ray per lane: the packet form of findIsoCrossing's
-// search (Integrators.h) over the samples t0 + k dt. A lane stops at the first sample that
+// search (integrators/Iso.h) over the samples t0 + k dt. A lane stops at the first sample that
 // lies on the value or on the other side of it from the previous sample; the scalar code then
 // refines the hit between the two and shades it. A brick whose range excludes the value lies
 // on one side of it, so when no active lane's brick holds the value the packet jumps to the

@@ -1,12 +1,12 @@
 // Levoy's gradient-magnitude opacity weighting, one ray per lane: the packet form of
-// levoySegment (Integrators.h). The same march as the 1D transfer function (CompositeKernel),
-// with each sample's opacity from its value and its world-space gradient magnitude, and the
-// triangle's colour.
+// levoySegment (integrators/Levoy.h), on the march the 1D transfer function shares
+// (CompositeMarch-inl.h): each sample's opacity from its value and its world-space gradient
+// magnitude, the triangle's colour.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "core/kernels/LevoyKernel.cpp"
 #include "hwy/foreach_target.h" // IWYU pragma: keep
 
-#include "core/kernels/Sampling-inl.h"
+#include "core/kernels/CompositeMarch-inl.h"
 #include "hwy/highway.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -27,66 +27,24 @@ HWY_INLINE VF levoyOpacity(DF df, const LevoyLanes& l, VF v, VF gradient) {
 template <typename T, bool Shade> void levoy(const KernelFrame& f, RayPacket& p) {
   const DF df;
   const DI di;
-  Rays rays;
-  rays.load(df, di, p);
-  BrickExit exit;
-  exit.init(df, rays);
-  const BlockTables& bt = f.blocks;
   const LevoyLanes& l = f.levoy;
-  VF R = hn::Load(df, p.r), G = hn::Load(df, p.g), B = hn::Load(df, p.b), A = hn::Load(df, p.a);
-  const VF threshold = hn::Set(df, f.earlyTerminationAlpha), one = hn::Set(df, 1.0f);
-  const VF lutScale = hn::Set(df, static_cast<float>(l.lutSize - 1));
-  std::int32_t kEnd = 0;
-  maxSteps(di, rays, kEnd);
-  RenderStats& st = p.stats;
-  MF alive = hn::Lt(A, threshold);
-  for (std::int32_t k = 0; k < kEnd;) {
-    const MF active = hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps)));
-    if (hn::AllFalse(df, active)) break;
-    rays.at(hn::Set(df, static_cast<float>(k)));
-    const Cells c = locate(df, di, f.volume, rays);
-    MF look = active;
-    if (bt.fineVisible) {
-      look = hn::And(active, gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY)));
-      if (hn::AllFalse(df, look)) {
-        k += jumpInvisible(df, di, bt, exit, rays, c, active, k, st.samplesSkipped,
-                           [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.coarseVisible, i); },
-                           [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.macroVisible, i); });
-        st.samplesSkipped += count(df, active);
-        continue;
-      }
-      st.samplesSkipped += count(df, hn::AndNot(look, active));
-    }
-    const VI offset = cellOffset(di, f.volume, c);
-    const VF v = trilinear<T>(df, di, f.volume.data, offset, c);
-    st.samplesInterpolated += count(df, look);
+  const VF one = hn::Set(df, 1.0f), lutScale = hn::Set(df, static_cast<float>(l.lutSize - 1));
+  compositeMarch<T>(f, p, [&](VF v, VI offset, const Cells& c, MF look, MF& contributes, VF& alpha, VF& r, VF& g,
+                              VF& b) HWY_ATTR {
     VF gx, gy, gz, nx, ny, nz;
     gradient(df, di, f.gradients, offset, c, gx, gy, gz);
     toWorld(df, f.shading.normalFromIndex, gx, gy, gz, nx, ny, nz);
     const VF unit = levoyOpacity(df, l, v, hn::Sqrt(squaredLength(nx, ny, nz)));
-    MF contributes = hn::And(look, hn::Gt(unit, hn::Zero(df)));
+    contributes = hn::And(look, hn::Gt(unit, hn::Zero(df)));
     if constexpr (std::is_floating_point_v<T>) contributes = hn::And(contributes, hn::Eq(v, v));
-    if (!hn::AllFalse(df, contributes)) {
-      st.samplesContributing += count(df, contributes);
-      const VI e = hn::ConvertTo(di, hn::Add(hn::Mul(hn::Min(unit, one), lutScale), hn::Set(df, 0.5f)));
-      const VF alpha = hn::IfThenElseZero(contributes, hn::GatherIndex(df, l.stepAlpha, hn::IfThenElseZero(hn::RebindMask(di, contributes), e)));
-      VF r = hn::Set(df, l.r), g = hn::Set(df, l.g), b = hn::Set(df, l.b);
-      if constexpr (Shade) shade(df, di, f.shading, nx, ny, nz, r, g, b);
-      const VF w = hn::Sub(one, A);
-      R = hn::Add(R, hn::Mul(w, hn::Mul(r, alpha)));
-      G = hn::Add(G, hn::Mul(w, hn::Mul(g, alpha)));
-      B = hn::Add(B, hn::Mul(w, hn::Mul(b, alpha)));
-      A = hn::Add(A, hn::Mul(w, alpha));
-      const MF opaque = hn::And(contributes, hn::Ge(A, threshold));
-      st.raysEndedEarly += count(df, opaque);
-      alive = hn::AndNot(opaque, alive);
-    }
-    ++k;
-  }
-  hn::Store(R, df, p.r);
-  hn::Store(G, df, p.g);
-  hn::Store(B, df, p.b);
-  hn::Store(A, df, p.a);
+    if (hn::AllFalse(df, contributes)) return false;
+    // levoyStepAlpha: per-unit opacity to per-step, through its table.
+    const VI e = hn::ConvertTo(di, hn::Add(hn::Mul(hn::Min(unit, one), lutScale), hn::Set(df, 0.5f)));
+    alpha = hn::GatherIndex(df, l.stepAlpha, hn::IfThenElseZero(hn::RebindMask(di, contributes), e));
+    r = hn::Set(df, l.r), g = hn::Set(df, l.g), b = hn::Set(df, l.b);
+    if constexpr (Shade) shade(df, di, f.shading, nx, ny, nz, r, g, b);
+    return true;
+  });
 }
 
 void LevoyPacket(const KernelFrame& f, RayPacket& p) {

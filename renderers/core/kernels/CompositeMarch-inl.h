@@ -1,0 +1,79 @@
+// Per-target: the front-to-back march that the 1D transfer function (CompositeKernel) and
+// Levoy's weighting (LevoyKernel) share, as the scalar integrators share compositeMarch. Each
+// lane takes the scalar march's samples at its positions, skips what its 4^3 block cannot show,
+// jumps with the packet through empty space, composites under what it has accumulated and stops
+// at the early-termination opacity. classify(v, offset, cells, look, contributes, alpha, r, g,
+// b) gives the lanes' opacity and colour for one step and returns false when none contributes.
+#if defined(VOXLAB_CORE_KERNELS_COMPOSITE_MARCH_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef VOXLAB_CORE_KERNELS_COMPOSITE_MARCH_INL_H_
+#undef VOXLAB_CORE_KERNELS_COMPOSITE_MARCH_INL_H_
+#else
+#define VOXLAB_CORE_KERNELS_COMPOSITE_MARCH_INL_H_
+#endif
+
+#include "core/kernels/Sampling-inl.h"
+#include "hwy/highway.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace voxlab::core::kernels::HWY_NAMESPACE {
+
+template <typename T, class Classify> HWY_INLINE void compositeMarch(const KernelFrame& f, RayPacket& p, Classify&& classify) {
+  const DF df;
+  const DI di;
+  Rays rays;
+  rays.load(df, di, p);
+  BrickExit exit;
+  exit.init(df, rays);
+  const BlockTables& bt = f.blocks;
+  VF R = hn::Load(df, p.r), G = hn::Load(df, p.g), B = hn::Load(df, p.b), A = hn::Load(df, p.a);
+  const VF threshold = hn::Set(df, f.earlyTerminationAlpha), one = hn::Set(df, 1.0f);
+  std::int32_t kEnd = 0;
+  maxSteps(di, rays, kEnd);
+  RenderStats& st = p.stats;
+  MF alive = hn::Lt(A, threshold);
+  for (std::int32_t k = 0; k < kEnd;) {
+    const MF active = hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps)));
+    if (hn::AllFalse(df, active)) break;
+    rays.at(hn::Set(df, static_cast<float>(k)));
+    const Cells c = locate(df, di, f.volume, rays);
+    MF look = active;
+    if (bt.fineVisible) {
+      look = hn::And(active, gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY)));
+      if (hn::AllFalse(df, look)) {
+        k += jumpInvisible(df, di, bt, exit, rays, c, active, k, st.samplesSkipped,
+                           [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.coarseVisible, i); },
+                           [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.macroVisible, i); });
+        st.samplesSkipped += count(df, active);
+        continue;
+      }
+      st.samplesSkipped += count(df, hn::AndNot(look, active));
+    }
+    const VI offset = cellOffset(di, f.volume, c);
+    const VF v = trilinear<T>(df, di, f.volume.data, offset, c);
+    st.samplesInterpolated += count(df, look);
+    MF contributes = look;
+    VF alpha, r, g, b;
+    if (classify(v, offset, c, look, contributes, alpha, r, g, b)) {
+      st.samplesContributing += count(df, contributes);
+      alpha = hn::IfThenElseZero(contributes, alpha);
+      const VF w = hn::Sub(one, A); // acc.under(colour * alpha, alpha)
+      R = hn::Add(R, hn::Mul(w, hn::Mul(r, alpha)));
+      G = hn::Add(G, hn::Mul(w, hn::Mul(g, alpha)));
+      B = hn::Add(B, hn::Mul(w, hn::Mul(b, alpha)));
+      A = hn::Add(A, hn::Mul(w, alpha));
+      const MF opaque = hn::And(contributes, hn::Ge(A, threshold));
+      st.raysEndedEarly += count(df, opaque);
+      alive = hn::AndNot(opaque, alive);
+    }
+    ++k;
+  }
+  hn::Store(R, df, p.r);
+  hn::Store(G, df, p.g);
+  hn::Store(B, df, p.b);
+  hn::Store(A, df, p.a);
+}
+
+} // namespace voxlab::core::kernels::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif // include guard
