@@ -153,14 +153,9 @@ void printStats(const std::string& name, const OffscreenResult& r, int s, const 
   }
   const core::RenderStats& st = r.stats[s];
   const double voxels = static_cast<double>(vol.info.dims[0]) * vol.info.dims[1] * vol.info.dims[2];
-  auto m = [](std::uint64_t n) { return static_cast<double>(n) / 1e6; };
-  std::printf("stats (%s): %.1f ms, %llu rays, samples: %.2f M stepped, %.2f M skipped by empty space, "
-              "%.2f M interpolated, %.2f M contributing; %llu rays ended early; derived data %.1f MB "
-              "(%.2f bytes a voxel)\n",
-              name.c_str(), r.medianFrameMs[s], static_cast<unsigned long long>(st.rays), m(st.samplesStepped),
-              m(st.samplesSkipped), m(st.samplesInterpolated), m(st.samplesContributing),
-              static_cast<unsigned long long>(st.raysEndedEarly), static_cast<double>(r.derivedBytes[s]) / 1e6,
-              voxels > 0 ? static_cast<double>(r.derivedBytes[s]) / voxels : 0.0);
+  std::printf("stats (%s): %.1f ms, %llu rays, samples: %s; derived data %.1f MB (%.2f bytes a voxel)\n",
+              name.c_str(), r.medianFrameMs[s], static_cast<unsigned long long>(st.rays), st.describe().c_str(),
+              static_cast<double>(r.derivedBytes[s]) / 1e6, voxels > 0 ? static_cast<double>(r.derivedBytes[s]) / voxels : 0.0);
 }
 } // namespace
 

@@ -14,6 +14,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QStringList>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
@@ -61,6 +62,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   connect(view_, &ComparisonView::frameTimesChanged, this, [this](double l, double r) {
     frameTimes_->setText(r > 0 ? tr("left %1 ms · right %2 ms").arg(l, 0, 'f', 1).arg(r, 0, 'f', 1)
                                : tr("%1 ms").arg(l, 0, 'f', 1));
+    showFrameStats();
     if (!options_.screenshot.isEmpty() && !screenshotTaken_ && document_->hasVolume()) {
       QTimer::singleShot(0, this, &MainWindow::finishScreenshotMode);
     }
@@ -88,6 +90,12 @@ void MainWindow::buildStatusBar() {
   // Room for any pair of times, so the text is never cut while the status bar catches up.
   frameTimes_->setMinimumWidth(frameTimes_->fontMetrics().horizontalAdvance(tr("left %1 ms · right %1 ms").arg("9999.9")));
   frameTimes_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  // What our mapper's last frame did; ignored by the layout so a long line never widens the
+  // window (the full text is the tooltip too).
+  frameStats_ = new QLabel(this);
+  frameStats_->setObjectName("frameStats");
+  frameStats_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  statusBar()->addWidget(frameStats_, 1);
   statusBar()->addPermanentWidget(frameTimes_);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
@@ -287,6 +295,22 @@ void MainWindow::dropEvent(QDropEvent* event) {
   const QString path = event->mimeData()->urls().first().toLocalFile();
   event->acceptProposedAction();
   openSource(path);
+}
+
+void MainWindow::showFrameStats() {
+  QStringList parts;
+  const bool both = view_->scene().layout() == ViewLayout::SideBySide;
+  for (Side side : {Side::Left, Side::Right}) {
+    if (side == Side::Right && !both) break;
+    const std::string stats = view_->scene().frameStats(side);
+    if (stats.empty()) continue;
+    parts << tr("%1 (ours, %2 ms): %3")
+                 .arg(side == Side::Left ? tr("left") : tr("right"))
+                 .arg(view_->scene().lastFrameMs(side), 0, 'f', 1)
+                 .arg(QString::fromStdString(stats));
+  }
+  frameStats_->setText(parts.join(QStringLiteral("  ·  ")));
+  frameStats_->setToolTip(parts.join(QStringLiteral("\n")));
 }
 
 } // namespace voxlab

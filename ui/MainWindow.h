@@ -95,6 +95,7 @@ private:
   void restoreSettings();
   void saveSettings();
   void finishScreenshotMode();
+  void showFrameStats(); // the status bar line of what our sides' last frames did
 
   WindowOptions options_;
   Document* document_;
@@ -115,6 +116,7 @@ private:
   QProgressBar* progress_;
   QPushButton* cancel_;
   QLabel* frameTimes_;
+  QLabel* frameStats_;
   QStringList recent_;
   QString pendingModality_;
   QString pendingPreset_;

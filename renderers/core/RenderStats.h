@@ -5,6 +5,8 @@
 // early because they were opaque. `voxlab render --stats`, the window's status bar and
 // `voxlab bench speed` print it.
 #include <cstdint>
+#include <cstdio>
+#include <string>
 
 namespace voxlab::core {
 
@@ -24,6 +26,19 @@ struct RenderStats {
     samplesContributing += o.samplesContributing;
     raysEndedEarly += o.raysEndedEarly;
     return *this;
+  }
+
+  // "60.24 M stepped, 34.21 M skipped by empty space, 7.39 M interpolated, 5.15 M
+  // contributing; 60512 rays ended early" (the CLI's --stats and the status bar).
+  std::string describe() const {
+    auto m = [](std::uint64_t n) { return static_cast<double>(n) / 1e6; };
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "%.2f M stepped, %.2f M skipped by empty space, %.2f M interpolated, %.2f M contributing; "
+                  "%llu rays ended early",
+                  m(samplesStepped), m(samplesSkipped), m(samplesInterpolated), m(samplesContributing),
+                  static_cast<unsigned long long>(raysEndedEarly));
+    return text;
   }
 };
 

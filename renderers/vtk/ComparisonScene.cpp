@@ -147,6 +147,11 @@ void ComparisonScene::setTechnique(Side which, const Technique& technique) {
   applySide(which);
 }
 
+std::string ComparisonScene::frameStats(Side side) const {
+  const auto* ours = RayCastMapper::SafeDownCast(mapper(side));
+  return ours ? ours->GetLastStats().describe() : std::string();
+}
+
 std::string ComparisonScene::planDescription(Side side) const {
   auto* ours = RayCastMapper::SafeDownCast(mapper(side));
   return ours ? ours->GetPlanDescription() : std::string();

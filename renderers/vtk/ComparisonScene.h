@@ -53,6 +53,8 @@ public:
   const Technique& technique(Side side) const { return sides_[index(side)].technique; }
   // The render plan of the side's last frame when it runs our mapper, else empty.
   std::string planDescription(Side side) const;
+  // What our mapper's last frame on the side did (RenderStats::describe), else empty.
+  std::string frameStats(Side side) const;
 
   void setLayout(ViewLayout layout);
   ViewLayout layout() const { return layout_; }

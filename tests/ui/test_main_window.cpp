@@ -5,6 +5,7 @@
 #include "MainWindow.h"
 #include "VtkViewport.h"
 #include "ui_test_helpers.h"
+#include "vtk/RayCastMapper.h"
 
 #include <catch2/catch.hpp>
 
@@ -55,4 +56,33 @@ TEST_CASE("the main window loads, renders both sides and keeps state on a bad fi
   REQUIRE(waitFor(loaded, 30000));
   CHECK_FALSE(loaded.takeFirst().at(0).toBool());
   CHECK(window.document()->volume().info.dims[0] == 48);
+}
+
+TEST_CASE("the status bar says what our side's last frame did, and nothing for VTK's", "[ui][gl]") {
+  app();
+  WindowOptions options;
+  options.leftMapper = "voxlab";
+  options.rightMapper = "fixedpoint";
+  MainWindow window(options);
+  REQUIRE(showAndLoad(window, {900, 600}, "generated:sphere:48"));
+  QSignalSpy frames(window.view()->viewport(), &VtkViewport::frameRendered);
+  window.view()->render();
+  REQUIRE(waitFor(frames, 30000));
+  QApplication::processEvents();
+  auto* stats = window.findChild<QLabel*>("frameStats");
+  REQUIRE(stats != nullptr);
+  const QString text = stats->text();
+  INFO(text.toStdString());
+  // Our left side, with the counts of its frame; the fixed-point side reports none.
+  CHECK(text.startsWith("left (ours, "));
+  CHECK(text.contains("M stepped"));
+  CHECK(text.contains("M skipped by empty space"));
+  CHECK(text.contains("M contributing"));
+  CHECK(text.contains("rays ended early"));
+  CHECK_FALSE(text.contains("right"));
+  CHECK(window.view()->scene().frameStats(Side::Right).empty());
+  CHECK(window.view()->scene().frameStats(Side::Left) ==
+        RayCastMapper::SafeDownCast(window.view()->scene().mapper(Side::Left))->GetLastStats().describe());
+  // The line never widens the window.
+  CHECK(window.minimumSizeHint().width() <= 1024);
 }
