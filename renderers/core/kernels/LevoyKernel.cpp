@@ -31,11 +31,15 @@ template <typename T, bool Shade> void levoy(const KernelFrame& f, RayPacket& p)
   const VF one = hn::Set(df, 1.0f), lutScale = hn::Set(df, static_cast<float>(l.lutSize - 1));
   compositeMarch<T>(f, p, [&](VF v, VI offset, const Cells& c, MF look, MF& contributes, VF& alpha, VF& r, VF& g,
                               VF& b) HWY_ATTR {
+    // The half-width never exceeds the radius (no gradient exceeds the largest), so only lanes
+    // within the radius of the apex value need their gradient.
+    const MF near = hn::And(look, hn::Le(hn::Abs(hn::Sub(v, hn::Set(df, l.base))), hn::Set(df, l.radius)));
+    if (hn::AllFalse(df, near)) return false;
     VF gx, gy, gz, nx, ny, nz;
     gradient(df, di, f.gradients, offset, c, gx, gy, gz);
     toWorld(df, f.shading.normalFromIndex, gx, gy, gz, nx, ny, nz);
     const VF unit = levoyOpacity(df, l, v, hn::Sqrt(squaredLength(nx, ny, nz)));
-    contributes = hn::And(look, hn::Gt(unit, hn::Zero(df)));
+    contributes = hn::And(near, hn::Gt(unit, hn::Zero(df)));
     if constexpr (std::is_floating_point_v<T>) contributes = hn::And(contributes, hn::Eq(v, v));
     if (hn::AllFalse(df, contributes)) return false;
     // levoyStepAlpha: per-unit opacity to per-step, through its table.
