@@ -156,9 +156,12 @@ void RayCaster::prepareSide(bool back) {
   ctx.stepTable = params_.opacityCorrection ? p.transfer.correctedForStep(params_.step, params_.unitDistance)
                                             : p.transfer;
   const std::vector<Rgba>& entries = ctx.stepTable.entries();
-  for (auto* plane : {&ctx.planeR, &ctx.planeG, &ctx.planeB, &ctx.planeA}) plane->resize(entries.size());
+  ctx.planeA.resize(entries.size());
+  ctx.planeRgb.resize(entries.size());
+  auto ten = [](float c) { return static_cast<std::uint32_t>(std::lround(std::clamp(c, 0.0f, 1.0f) * 1023.0f)); };
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    ctx.planeR[i] = entries[i].r, ctx.planeG[i] = entries[i].g, ctx.planeB[i] = entries[i].b, ctx.planeA[i] = entries[i].a;
+    ctx.planeA[i] = entries[i].a;
+    ctx.planeRgb[i] = ten(entries[i].r) | (ten(entries[i].g) << 10) | (ten(entries[i].b) << 20);
   }
   ctx.maxGradient = 0.0f;
   if (gradientsValid_ && p.mode == RenderMode::Levoy) {

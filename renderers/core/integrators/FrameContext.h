@@ -63,8 +63,10 @@ struct SideContext {
   std::vector<float> levoyStepAlpha; // opacity-per-unit -> opacity-per-step, 0..1 in kLevoyLut
   HeadlightShader shader;            // set up only when the side shades
   static constexpr int kLevoyLut = 1024;
-  // stepTable as planes for the SIMD kernels (one gather per channel).
-  std::vector<float> planeR, planeG, planeB, planeA;
+  // stepTable for the SIMD kernels: opacity as floats, colour packed as three 10-bit channels
+  // (one gather for the colour; 1/1023 steps stay below an 8-bit pixel's half step).
+  std::vector<float> planeA;
+  std::vector<std::uint32_t> planeRgb;
 };
 
 using SegmentFn = void (*)(const void* sampler, const FrameContext&, const SideContext&,

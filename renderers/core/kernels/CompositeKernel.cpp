@@ -23,7 +23,12 @@ template <typename T, bool Shade> void composite(const KernelFrame& f, RayPacket
     contributes = hn::And(look, hn::Gt(alpha, hn::Zero(df)));
     if constexpr (std::is_floating_point_v<T>) contributes = hn::And(contributes, hn::Eq(v, v)); // NaN: transparent
     if (hn::AllFalse(df, contributes)) return false;
-    r = hn::GatherIndex(df, tf.r, e), g = hn::GatherIndex(df, tf.g, e), b = hn::GatherIndex(df, tf.b, e);
+    const VI rgb = hn::GatherIndex(di, reinterpret_cast<const std::int32_t*>(tf.rgb), e);
+    const VI ten = hn::Set(di, 1023);
+    const VF unit = hn::Set(df, 1.0f / 1023.0f);
+    r = hn::Mul(hn::ConvertTo(df, hn::And(rgb, ten)), unit);
+    g = hn::Mul(hn::ConvertTo(df, hn::And(hn::ShiftRight<10>(rgb), ten)), unit);
+    b = hn::Mul(hn::ConvertTo(df, hn::And(hn::ShiftRight<20>(rgb), ten)), unit);
     if constexpr (Shade) { // only where something contributes
       VF gx, gy, gz, nx, ny, nz;
       gradient(df, di, f.gradients, offset, c, gx, gy, gz);

@@ -44,10 +44,8 @@ struct GradientLayout {
   float scale = 0; // GradientVolume::decodeScale()
 };
 
-struct TransferLanes { // a TransferTable split into planes, so a lane gathers one float each
-  const float* r = nullptr;
-  const float* g = nullptr;
-  const float* b = nullptr;
+struct TransferLanes { // a TransferTable as two planes: packed colour and opacity
+  const std::uint32_t* rgb = nullptr; // r | g << 10 | b << 20, each 0..1023
   const float* a = nullptr;
   float lo = 0, scale = 0, last = 0;
 };
