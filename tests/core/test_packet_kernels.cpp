@@ -161,9 +161,9 @@ TEST_CASE("frame statistics follow the render plan", "[core][packets]") {
     CHECK(skipping.rays > static_cast<std::uint64_t>(kW * kH / 2));
     CHECK(skipping.samplesStepped == plain.samplesStepped);
     // Every sample is skipped, interpolated or left after the ray ended; the projections'
-    // seeding pass interpolates at most every eighth sample once more.
+    // seeding pass interpolates at most every sixteenth sample once more.
     const bool projection = c.mode == RenderMode::Mip || c.mode == RenderMode::MinIp;
-    const std::uint64_t reread = projection ? skipping.samplesStepped / 8 + skipping.rays : 0;
+    const std::uint64_t reread = projection ? skipping.samplesStepped / 16 + skipping.rays : 0;
     CHECK(skipping.samplesInterpolated + skipping.samplesSkipped <= skipping.samplesStepped + reread);
     CHECK(skipping.samplesContributing <= skipping.samplesInterpolated);
     CHECK(skipping.samplesContributing > 0);

@@ -33,7 +33,7 @@ template <typename T, bool Max> void project(const KernelFrame& f, RayPacket& p)
   // samples are samples of the second, so the extreme is the same as a single pass's; its
   // interpolations are counted, its skipped samples are not (the second pass counts each
   // sample's fate once).
-  constexpr std::int32_t kSeedStride = 8;
+  constexpr std::int32_t kSeedStride = 16;
   auto march = [&](std::int32_t stride, bool seeding) HWY_ATTR __attribute__((always_inline)) {
     std::uint64_t ignored = 0;
     std::uint64_t& skipped = seeding ? ignored : st.samplesSkipped;
