@@ -48,15 +48,15 @@ bool readHead(const std::string& path, std::size_t maxBytes, std::string& text, 
 }
 
 bool splitLines(const std::string& text, bool stopAtBlank, bool (*stopAt)(const std::string&),
-                Lines& out, std::string& error) {
+                Lines& out, std::string& error, std::size_t maxLineLength) {
   out = Lines();
   std::size_t pos = 0;
   while (pos < text.size()) {
     const std::size_t nl = text.find('\n', pos);
     const std::size_t end = nl == std::string::npos ? text.size() : nl;
-    if (end - pos > kMaxLineLength) {
+    if (end - pos > maxLineLength) {
       error = "header line " + std::to_string(out.lines.size() + 1) + " is longer than " +
-              std::to_string(kMaxLineLength) + " characters";
+              std::to_string(maxLineLength) + " characters";
       return false;
     }
     std::string line = text.substr(pos, end - pos);

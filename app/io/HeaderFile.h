@@ -31,7 +31,7 @@ struct Lines {
   bool stopped = false; // stopAt or an empty line (with stopAtBlank) ended it
 };
 bool splitLines(const std::string& text, bool stopAtBlank, bool (*stopAt)(const std::string&),
-                Lines& out, std::string& error);
+                Lines& out, std::string& error, std::size_t maxLineLength = kMaxLineLength);
 
 std::string trim(const std::string& s);
 std::string lower(std::string s);

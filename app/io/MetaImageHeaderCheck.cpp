@@ -11,6 +11,9 @@ namespace {
 using namespace header;
 
 constexpr long long kMaxSlicePattern = 100000;
+// metaio copies keys and string values into 255-byte buffers: a longer line overflows them
+// (found by mutating a valid header: "*** buffer overflow detected ***", SIGABRT).
+constexpr std::size_t kMaxMetaLine = 250;
 
 long long elementBytes(const std::string& type) {
   static const std::map<std::string, long long> sizes = {
@@ -65,7 +68,7 @@ HeaderCheck checkMetaImageHeader(const std::string& path) {
   bool whole = false;
   if (!readHead(path, kMaxHeaderBytes, text, whole, error)) return headerRefused(error);
   Lines lines;
-  if (!splitLines(text, false, isDataFileLine, lines, error)) return headerRefused(error);
+  if (!splitLines(text, false, isDataFileLine, lines, error, kMaxMetaLine)) return headerRefused(error);
   if (!lines.stopped)
     return headerRefused(whole ? "the header has no ElementDataFile line"
                                : "no ElementDataFile line in the first " +

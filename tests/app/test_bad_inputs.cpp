@@ -107,7 +107,14 @@ TEST_CASE("hostile MetaImage headers are refused", "[app][bad-input][metaimage]"
        "no ElementDataFile"},
       {"header line of 100000 characters", "long.mhd",
        [](const fs::path& d) { write(d / "long.mhd", "NDims = 3\nDimSize = " + std::string(100000, '1') + "\n"); },
-       "longer than 4096 characters"},
+       "longer than 250 characters"},
+      // Both overflowed metaio's 255-byte buffers (SIGABRT, found by mutation).
+      {"a key of 1000 characters", "key.mhd",
+       [](const fs::path& d) { write(d / "key.mhd", "Cente" + std::string(1000, '\xf7') + "rOfRotation = 0 0 0\n" + mhd("6 5 4", "LOCAL")); },
+       "line 1 is longer than 250 characters"},
+      {"a string value of 1000 characters", "value.mhd",
+       [](const fs::path& d) { write(d / "value.mhd", "ObjectType = Ima" + std::string(1000, '\xb8') + "ge\n" + mhd("6 5 4", "LOCAL")); },
+       "line 1 is longer than 250 characters"},
       {"CompressedDataSize of 50 GB in a 200-byte file (metaio allocates it)", "csize.mha",
        [](const fs::path& d) {
          write(d / "csize.mha", "NDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nCompressedData = True\n"
