@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "../test_skip.h"
+
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -358,6 +360,9 @@ TEST_CASE("an error VTK reports while reading becomes the refusal", "[app][bad-i
 
 
 TEST_CASE("std::bad_alloc inside a VTK reader becomes the refusal", "[app][bad-input][exception]") {
+#if defined(__SANITIZE_ADDRESS__)
+  VOXLAB_SKIP("AddressSanitizer reports an impossible new[] as fatal instead of throwing std::bad_alloc");
+#endif
   // A compressed VTI whose block header claims 2^58 blocks: vtkXMLDataParser news an array of
   // 2^58 sizes, which throws before touching memory. loadVolume's boundary catches it.
   expectRefused({{"VTI compressed block count of 2^58", "blocks.vti",
