@@ -1,7 +1,10 @@
 #pragma once
 // Loads a volume from any supported source into a vtkImageData with its VolumeInfo. Pure VTK
-// (no Qt) so it can run on a worker thread, in `voxlab info` and in tests. Never throws and never
-// lets a reader print: every failure comes back as a message naming the file and the reason.
+// (no Qt) so it can run on a worker thread, in `voxlab info` and in tests. Never throws: every
+// failure comes back as a message naming the file and the reason. Every file passes the header
+// check (io/HeaderCheck.h) and the memory budget (MemoryBudget.h) before a reader allocates;
+// what VTK prints during the read becomes the message (VTK's logger may still echo an error
+// to stderr).
 #include <functional>
 #include <string>
 
