@@ -85,7 +85,8 @@ std::string header(const SpeedReport& r) {
        " pixels, same camera (placeCamera), light, transfer function and step on both sides, interactive "
        "adjustment off. Both mappers render in every window frame (ours, then VTK's): one warm-up frame, then " +
        std::to_string(r.options.frames) + " timed frames each, interleaved; median [min-max] wall ms.\n\n";
-  s += "- **VTK/ours**: VTK's median over ours; above 1 ours is faster, 3 is the target of issue 9.\n"
+  s += "- **VTK/ours**: VTK's median over ours; above 1 ours is faster, 3 is the target of issue 9. **(min)**: "
+       "the same for each side's fastest frame, which other work on a shared machine disturbs least.\n"
        "- **M stepped / skipped / interp. / contrib.**: our last frame's samples (millions): sample positions "
        "along the rays, of those jumped over by empty-space skipping, values interpolated, samples that changed "
        "the pixel; **early**: rays ended by early termination (thousands).\n"
@@ -107,22 +108,23 @@ std::string header(const SpeedReport& r) {
 
 std::string speedMarkdown(const SpeedReport& r) {
   std::string s = header(r);
-  s += "| scene | mode | VTK side | step | ours ms | VTK ms | VTK/ours | M stepped | M skipped | M interp. | M contrib. | "
-       "k early | ns/sample | % ceiling | ours B/voxel | VTK B/voxel |\n";
-  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  s += "| scene | mode | VTK side | step | ours ms | VTK ms | VTK/ours | VTK/ours (min) | M stepped | M skipped | "
+       "M interp. | M contrib. | k early | ns/sample | % ceiling | ours B/voxel | VTK B/voxel |\n";
+  s += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto times = [](const FrameTimes& t) {
     return fmt("%.1f", t.median) + " [" + fmt("%.1f", t.min) + "-" + fmt("%.1f", t.max) + "]";
   };
   for (const SpeedRow& row : r.rows) {
     if (!row.ok) {
       s += "| " + row.scene + " | " + row.mode + " | " + row.vtkMapper + " | FAILED: " + row.error +
-           " | | | | | | | | | | | | |\n";
+           " | | | | | | | | | | | | | |\n";
       continue;
     }
     const core::RenderStats& st = row.stats;
     s += "| " + row.scene + " | " + row.mode + " | " + row.vtkMapper + " " + row.vtkMode + " | " +
          fmt("%.3g", row.step) + " (" + fmt("%.2g", row.stepVoxels) + " vx) | " + times(row.ours) + " | " +
-         times(row.vtk) + " | " + fmt("%.2f", row.ratio) + " | " + millions(st.samplesStepped) + " | " +
+         times(row.vtk) + " | " + fmt("%.2f", row.ratio) + " | " +
+         fmt("%.2f", row.ours.min > 0 ? row.vtk.min / row.ours.min : 0.0) + " | " + millions(st.samplesStepped) + " | " +
          millions(st.samplesSkipped) + " | " + millions(st.samplesInterpolated) + " | " +
          millions(st.samplesContributing) + " | " + fmt("%.1f", st.raysEndedEarly / 1e3) + " | " +
          (row.nsPerSample > 0 ? fmt("%.1f", row.nsPerSample) : "-") + " | " +
@@ -198,6 +200,7 @@ std::string speedJson(const SpeedReport& r) {
       o["ours"] = timesJson(row.ours);
       o["vtk"] = timesJson(row.vtk);
       o["vtk_over_ours"] = row.ratio;
+      o["vtk_over_ours_min"] = row.ours.min > 0 ? row.vtk.min / row.ours.min : 0.0;
       o["ours_stats"] = statsJson(row.stats);
       o["ns_per_interpolated_sample"] = row.nsPerSample;
       o["percent_of_ceiling"] = row.ceilingPercent;
