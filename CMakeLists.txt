@@ -12,6 +12,7 @@ endif()
 
 option(VOXLAB_WERROR "Treat warnings as errors" OFF)
 option(VOXLAB_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(VOXLAB_FUZZ "Build only the libFuzzer harnesses in fuzz/ (preset fuzz, clang)" OFF)
 include(cmake/Warnings.cmake)
 
 # --- dependencies (all Debian 12 packages) ---------------------------------
@@ -28,6 +29,13 @@ find_package(ZLIB REQUIRED)
 find_package(hwy REQUIRED) # Google Highway (libhwy-dev): SIMD kernels with run-time dispatch
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
 set(CMAKE_AUTOMOC ON)
+
+if(VOXLAB_FUZZ)
+  # The harnesses and what they link, nothing else: the readers and the JSON parsers.
+  add_subdirectory(app/io)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(renderers/core)
 add_subdirectory(renderers/vtk)

@@ -1,0 +1,10 @@
+// libFuzzer harness: checkMetaImageHeader, the check in front of VTK's reader, on a file named volume.mhd.
+#include "FuzzFile.h"
+#include "io/HeaderCheck.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = voxlab::fuzz::writeInput("volume.mhd", data, size);
+  const voxlab::HeaderCheck check = voxlab::checkMetaImageHeader(path);
+  if (!check.ok && check.reason.empty()) __builtin_trap(); // every refusal says why
+  return 0;
+}
