@@ -6,6 +6,7 @@ add_library(voxlab_app STATIC
   AccuracyPlot.cpp
   AccuracyStudy.cpp
   AsyncLoader.cpp
+  Autosave.cpp
   Cli.cpp
   CliRender.cpp
   DicomSeries.cpp
