@@ -74,6 +74,7 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
   layout->addWidget(viewport_, 1);
 
   connect(viewport_, &VtkViewport::frameRendered, this, &ComparisonView::updateTimes);
+  connect(viewport_, &VtkViewport::interactionFinished, this, &ComparisonView::cameraMoved);
   for (int i = 0; i < 2; ++i) {
     emptyHint_[i] = new QLabel(tr("This MinIP is empty: the smallest value on every ray is one the transfer "
                                   "function makes transparent (here the air around the data). Use MIP, or "
@@ -208,6 +209,7 @@ void ComparisonView::resetCamera() {
     placeCamera(*scene_, document_->volume(), CameraMove{});
   }
   render();
+  emit cameraMoved();
 }
 
 void ComparisonView::orbit(double azimuthDeg, double elevationDeg) {
@@ -217,12 +219,14 @@ void ComparisonView::orbit(double azimuthDeg, double elevationDeg) {
   cam->OrthogonalizeViewUp();
   scene_->renderer(Side::Left)->ResetCameraClippingRange();
   render();
+  emit cameraMoved();
 }
 
 void ComparisonView::zoom(double factor) {
   scene_->camera()->Zoom(factor);
   scene_->renderer(Side::Left)->ResetCameraClippingRange();
   render();
+  emit cameraMoved();
 }
 
 void ComparisonView::pan(double dxFraction, double dyFraction) {
@@ -244,6 +248,7 @@ void ComparisonView::pan(double dxFraction, double dyFraction) {
   cam->SetFocalPoint(fp);
   cam->SetPosition(pos);
   render();
+  emit cameraMoved();
 }
 
 void ComparisonView::render() { viewport_->requestRender(); }

@@ -50,6 +50,8 @@ signals:
   void mapperChanged(voxlab::Side side, const QString& id);
   void frameTimesChanged(double leftMs, double rightMs);
   void layoutChanged(voxlab::ViewLayout layout);
+  // The camera came to rest: a mouse interaction ended, or a step (keys, reset) moved it.
+  void cameraMoved();
 
 private:
   void applyDocument(); // mappers, properties and techniques of both sides from the document
