@@ -15,6 +15,7 @@ add_library(voxlab_ui STATIC
   MainWindowMenus.cpp
   MainWindowScreenshots.cpp
   MainWindowSession.cpp
+  MainWindowAutosave.cpp
   RayProbePanel.cpp
   RenderSettingsDock.cpp
   ScreenshotDialog.cpp

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "AsyncLoader.h"
+#include "Autosave.h"
 #include "ComparisonView.h"
 #include "DicomSeries.h"
 #include "Document.h"
@@ -281,6 +282,7 @@ void MainWindow::saveSettings() {
 void MainWindow::closeEvent(QCloseEvent* event) {
   loader_->cancel();
   saveSettings();
+  if (autosave_) autosave_->finish(); // a clean exit: no restore offered next time
   event->accept();
 }
 

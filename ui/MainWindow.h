@@ -19,6 +19,7 @@ class QUndoStack;
 namespace voxlab {
 
 class AsyncLoader;
+class Autosave;
 class ComparisonView;
 class Document;
 class InfoDock;
@@ -29,6 +30,9 @@ class LevoyDock;
 class RenderSettingsDock;
 class TransferFunctionDock;
 
+// What to do with the session a viewer left behind when it did not close normally.
+enum class RestoreChoice { Ask, Restore, Discard };
+
 struct WindowOptions {
   QString leftMapper;   // empty: as last time
   QString rightMapper;  // empty: as last time
@@ -37,6 +41,12 @@ struct WindowOptions {
   bool single = false;  // one view instead of two
   QString preset;       // empty: the preset suited to the data
   QString screenshot;   // render once, save the window here, quit
+  // Crash recovery (startAutosave): the folder of autosave.json and its marker (empty: the
+  // application data folder), and the answer to "restore?" (Ask: a dialog, unless the
+  // environment variable VOXLAB_NO_RESTORE_PROMPT is set: "restore" restores, anything else
+  // discards, so scripted runs never wait on a dialog).
+  QString autosaveFolder;
+  RestoreChoice restore = RestoreChoice::Ask;
 };
 
 class MainWindow : public QMainWindow {
@@ -65,6 +75,12 @@ public:
   // Reads the file (a broken one: false, nothing changes) and loads its volume; the settings
   // apply when it has loaded (loadFinished), at once when the volume is already open.
   bool openSession(const QString& path, QString& error);
+
+  // Starts autosaving the session (debounced) and, when the last viewer did not close normally,
+  // restores its session as options.restore says. True when a restore began: the caller then
+  // opens no other volume. Never in screenshot mode (scripted runs leave the autosave alone).
+  bool startAutosave();
+  Autosave* autosave() const { return autosave_; }
 
 signals:
   void loadFinished(bool ok, const QString& error);
@@ -96,6 +112,7 @@ private:
   void saveSettings();
   void finishScreenshotMode();
   void showFrameStats(); // the status bar line of what our sides' last frames did
+  bool askToRestore();
 
   WindowOptions options_;
   Document* document_;
@@ -110,6 +127,7 @@ private:
   CutPlaneWidget* planeWidget_ = nullptr;
   ComparisonDock* comparisonDock_ = nullptr;
   std::optional<Session> pendingSession_;
+  Autosave* autosave_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* presetMenu_ = nullptr;
   QActionGroup* presetGroup_ = nullptr;

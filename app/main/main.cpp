@@ -79,7 +79,12 @@ int runViewer(int argc, char** argv, const voxlab::ViewerArgs& args) {
       }
     });
   }
-  if (source.isEmpty()) {
+  // After a crash the last session comes back instead of the default or the named volume (if
+  // the user says so); from here on edits are autosaved.
+  const bool restoring = window.startAutosave();
+  if (restoring) {
+    // the restored session names its own volume
+  } else if (source.isEmpty()) {
     window.openDefault();
   } else {
     window.openSource(source);
