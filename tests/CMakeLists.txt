@@ -102,3 +102,15 @@ add_test(NAME cli.render.stats
 set_tests_properties(cli.render.stats PROPERTIES
   PASS_REGULAR_EXPRESSION "stats \\(voxlab\\): [0-9.]+ ms, [1-9][0-9]* rays, samples: [0-9.]+ M stepped, [0-9.]+ M skipped by empty space, [0-9.]+ M interpolated, [0-9.]+ M contributing; [0-9]+ rays ended early; derived data [0-9.]+ MB"
   LABELS gl)
+
+# Crash recovery (issue 10, item 8): the debounced autosave, and the viewer killed with SIGKILL
+# whose session the next window restores. The kill test starts the voxlab binary, so it has its
+# own executable and a timeout.
+add_executable(voxlab_autosave_tests app/test_autosave.cpp ui/test_autosave_kill.cpp)
+target_link_libraries(voxlab_autosave_tests PRIVATE voxlab_catch_main voxlab_ui Qt6::Test voxlab_warnings)
+target_include_directories(voxlab_autosave_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(voxlab_autosave_tests PRIVATE VOXLAB_BINARY="$<TARGET_FILE:voxlab>")
+add_dependencies(voxlab_autosave_tests voxlab)
+vtk_module_autoinit(TARGETS voxlab_autosave_tests MODULES ${VTK_LIBRARIES})
+catch_discover_tests(voxlab_autosave_tests PROPERTIES LABELS "gl;ui" TIMEOUT 240
+                     SKIP_REGULAR_EXPRESSION "VOXLAB-SKIPPED:")
