@@ -21,7 +21,8 @@ bool viewerAlive(qint64 pid, const QString& program) {
   if (pid <= 0) return false;
   if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM) return false;
   const QFileInfo exe(QStringLiteral("/proc/%1/exe").arg(pid));
-  const QString running = QFileInfo(exe.symLinkTarget()).fileName();
+  QString running = QFileInfo(exe.symLinkTarget()).fileName();
+  if (running.endsWith(QLatin1String(" (deleted)"))) running.chop(10); // the binary was replaced since it started
   if (running.isEmpty() || program.isEmpty()) return true; // cannot tell: assume it is the viewer
   return running == QFileInfo(program).fileName();
 }
