@@ -112,5 +112,7 @@ target_include_directories(voxlab_autosave_tests PRIVATE ${CMAKE_CURRENT_SOURCE_
 target_compile_definitions(voxlab_autosave_tests PRIVATE VOXLAB_BINARY="$<TARGET_FILE:voxlab>")
 add_dependencies(voxlab_autosave_tests voxlab)
 vtk_module_autoinit(TARGETS voxlab_autosave_tests MODULES ${VTK_LIBRARIES})
-catch_discover_tests(voxlab_autosave_tests PROPERTIES LABELS "gl;ui" TIMEOUT 240
+# One label: a list ("gl;ui") reaches set_tests_properties unquoted and shifts the properties
+# after it (TIMEOUT would be lost).
+catch_discover_tests(voxlab_autosave_tests PROPERTIES LABELS ui TIMEOUT 240
                      SKIP_REGULAR_EXPRESSION "VOXLAB-SKIPPED:")
