@@ -45,7 +45,10 @@ voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp
           ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp
           ui/test_first_sight.cpp
-  LIBS voxlab_ui Qt6::Test LABELS "gl;ui")
+  # One label, "gl-ui": catch_discover_tests splits a list and shifts the properties after it (the
+  # skip expression was lost that way); ctest -L takes a regular expression, so -L gl and -L ui
+  # both still select these tests.
+  LIBS voxlab_ui Qt6::Test LABELS "gl-ui")
 
 # The command line, end to end.
 add_test(NAME cli.info.generated COMMAND voxlab info generated:sphere:16)
