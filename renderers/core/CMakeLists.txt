@@ -19,11 +19,14 @@ set(VOXLAB_KERNELS
   kernels/IsoKernel.cpp
   kernels/LevoyKernel.cpp
   kernels/ProjectionKernel.cpp
+  kernels/RaySetup.cpp
   kernels/Targets.cpp)
 target_sources(voxlab_core PRIVATE ${VOXLAB_KERNELS})
 # -O3 for the kernels; SSSE3 adds nothing over SSE4 for them and costs a compile.
 set_source_files_properties(${VOXLAB_KERNELS} PROPERTIES COMPILE_OPTIONS "-O3"
   COMPILE_DEFINITIONS "HWY_DISABLED_TARGETS=HWY_SSSE3")
+# The vector ray set-up must give PixelRays::at's bits: no fused multiply-adds there.
+set_property(SOURCE kernels/RaySetup.cpp APPEND PROPERTY COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(voxlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(Threads REQUIRED)
 target_link_libraries(voxlab_core PUBLIC Threads::Threads PRIVATE hwy::hwy voxlab_warnings)

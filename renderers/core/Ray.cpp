@@ -93,6 +93,19 @@ PixelRays::PixelRays(const FrameGeometry& g, const int dims[3]) : g_(g) {
   }
 }
 
+bool PixelRays::planes(double base[2][7], double dx[2][7], double dy[2][7]) const {
+  if (!affine_) return false;
+  const Plane* p[2] = {&near_, &far_};
+  for (int k = 0; k < 2; ++k) {
+    for (int i = 0; i < 7; ++i) {
+      base[k][i] = p[k]->base[i];
+      dx[k][i] = p[k]->dx[i];
+      dy[k][i] = p[k]->dy[i];
+    }
+  }
+  return true;
+}
+
 Ray PixelRays::at(int px, int py, double maxDistance) const {
   if (!affine_) return pixelRay(g_, px, py, dims_, maxDistance);
   auto point = [&](const Plane& p, Vec3& world, Vec3& index) {

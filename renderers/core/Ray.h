@@ -60,6 +60,10 @@ public:
   PixelRays() = default;
   PixelRays(const FrameGeometry& g, const int dims[3]);
   Ray at(int px, int py, double maxDistance = INFINITY) const;
+  // The affine set-up for the packet path's vector set-up (kernels::setupPacket): per plane
+  // (near, far) base, d/dpx and d/dpy of (world x, y, z, w, index x, y, z). False when the
+  // index transform is projective, where at() falls back to pixelRay.
+  bool planes(double base[2][7], double dx[2][7], double dy[2][7]) const;
 
 private:
   struct Plane { // homogeneous world (x, y, z, w) and index (x, y, z) of a pixel's point

@@ -19,6 +19,7 @@ namespace voxlab::core {
 
 namespace kernels {
 struct RayPacket;
+struct PacketPixels;
 } // namespace kernels
 namespace detail {
 struct MidpointGrid;
@@ -95,6 +96,7 @@ private:
   bool preparePackets();
   void renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride, RenderStats* stats) const;
   Rgba finishLane(const Ray& ray, kernels::RayPacket& packet, int lane, RenderStats* stats) const;
+  void setupLanes(const kernels::PacketPixels& pixels, Ray* rays, kernels::RayPacket& packet) const;
   bool tailVisible(const Ray& ray, const detail::MidpointGrid& grid) const;
 
   std::unique_ptr<Bound> bound_;

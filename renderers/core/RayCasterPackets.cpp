@@ -81,37 +81,44 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
   const int pw = std::min(lanes, 4), ph = std::max(1, lanes / pw);
   const RenderMode mode = params_.front.mode;
   const double dt = params_.step;
+  const bool midpoint = mode == RenderMode::Composite || mode == RenderMode::Levoy;
   kernels::RayPacket packet;
+  kernels::RayLanes lanesOut;
+  kernels::PixelPlanes planes;
+  const bool vectorSetup = st_->rays.planes(planes.base, planes.dx, planes.dy);
+  for (int a = 0; a < 3; ++a) planes.hi[a] = static_cast<double>(bound_->dims[a] - 1);
+  kernels::PacketPixels pixels;
+  pixels.step = dt;
+  pixels.midpoint = midpoint;
+  pixels.count = lanes;
   Ray rays[kernels::kMaxLanes];
   for (int by = y0; by < y1; by += ph) {
     for (int bx = x0; bx < x1; bx += pw) {
       packet = kernels::RayPacket{};
       for (int l = 0; l < lanes; ++l) {
         const int x = bx + l % pw, y = by + l / pw;
-        Ray& ray = rays[l];
-        ray = Ray{};
         packet.extreme[l] = mode == RenderMode::MinIp ? INFINITY : -INFINITY;
-        if (x >= x1 || y >= y1) continue;
-        const double limit = depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
-        ray = st_->rays.at(x, y, limit);
-        if (params_.jitter) ray.sampleOffset = pixelJitter(x + geometry_.originX, y + geometry_.originY);
-        if (!ray.hit()) continue;
-        // Sample k < steps at o + k d: compositing on the midpoint grid, the projections and
-        // iso at t0 + k dt (their last sample, at t1, stays with the scalar code).
-        Vec3 o;
-        long long steps;
-        if (mode == RenderMode::Composite || mode == RenderMode::Levoy) {
-          const detail::MidpointGrid grid(ray.tNear, ray.tFar, dt, ray.sampleOffset);
-          o = ray.at(grid.at(0));
-          steps = grid.n;
-        } else {
-          o = ray.at(ray.tNear);
-          steps = detail::EndpointGrid(ray.tNear, ray.tFar, dt).n + 1;
+        const bool inside = x < x1 && y < y1;
+        pixels.px[l] = inside ? x : 0;
+        pixels.py[l] = inside ? y : 0;
+        pixels.limit[l] = !inside ? -1.0 : depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
+        pixels.offset[l] = params_.jitter && inside ? pixelJitter(x + geometry_.originX, y + geometry_.originY) : 0.5f;
+      }
+      if (vectorSetup) {
+        kernels::setupPacket(planes, pixels, lanesOut, packet);
+        for (int l = 0; l < lanes; ++l) {
+          Ray& ray = rays[l];
+          ray.tNear = lanesOut.tNear[l];
+          ray.tFar = lanesOut.tFar[l];
+          if (!ray.hit()) continue;
+          ray.origin = {lanesOut.ox[l], lanesOut.oy[l], lanesOut.oz[l]};
+          ray.direction = {lanesOut.dx[l], lanesOut.dy[l], lanesOut.dz[l]};
+          ray.worldOrigin = {lanesOut.wox[l], lanesOut.woy[l], lanesOut.woz[l]};
+          ray.worldDirection = {lanesOut.wdx[l], lanesOut.wdy[l], lanesOut.wdz[l]};
+          ray.sampleOffset = static_cast<float>(pixels.offset[l]);
         }
-        const Vec3 d = ray.direction * dt;
-        packet.ox[l] = static_cast<float>(o.x), packet.oy[l] = static_cast<float>(o.y), packet.oz[l] = static_cast<float>(o.z);
-        packet.dx[l] = static_cast<float>(d.x), packet.dy[l] = static_cast<float>(d.y), packet.dz[l] = static_cast<float>(d.z);
-        packet.steps[l] = static_cast<std::int32_t>(std::min<long long>(steps, 1 << 30));
+      } else {
+        setupLanes(pixels, rays, packet);
       }
       switch (mode) {
       case RenderMode::Composite: kernels::compositePacket(st_->kernel, packet); break;
@@ -137,6 +144,35 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
         stats->raysEndedEarly += packet.stats.raysEndedEarly;
       }
     }
+  }
+}
+
+// The packet's rays one lane at a time, for a projective index transform (PixelRays::at
+// falls back to pixelRay there): the same rays, grids and lanes as kernels::setupPacket.
+void RayCaster::setupLanes(const kernels::PacketPixels& pixels, Ray* rays, kernels::RayPacket& packet) const {
+  for (int l = 0; l < pixels.count; ++l) {
+    Ray& ray = rays[l];
+    ray = Ray{};
+    if (pixels.limit[l] < 0) continue;
+    ray = st_->rays.at(static_cast<int>(pixels.px[l]), static_cast<int>(pixels.py[l]), pixels.limit[l]);
+    ray.sampleOffset = static_cast<float>(pixels.offset[l]);
+    if (!ray.hit()) continue;
+    // Sample k < steps at o + k d: compositing on the midpoint grid, the projections and iso
+    // at t0 + k dt (their last sample, at t1, stays with the scalar code).
+    Vec3 o;
+    long long steps;
+    if (pixels.midpoint) {
+      const detail::MidpointGrid grid(ray.tNear, ray.tFar, pixels.step, ray.sampleOffset);
+      o = ray.at(grid.at(0));
+      steps = grid.n;
+    } else {
+      o = ray.at(ray.tNear);
+      steps = detail::EndpointGrid(ray.tNear, ray.tFar, pixels.step).n + 1;
+    }
+    const Vec3 d = ray.direction * pixels.step;
+    packet.ox[l] = static_cast<float>(o.x), packet.oy[l] = static_cast<float>(o.y), packet.oz[l] = static_cast<float>(o.z);
+    packet.dx[l] = static_cast<float>(d.x), packet.dy[l] = static_cast<float>(d.y), packet.dz[l] = static_cast<float>(d.z);
+    packet.steps[l] = static_cast<std::int32_t>(std::min<long long>(steps, 1 << 30));
   }
 }
 

@@ -95,6 +95,36 @@ struct alignas(64) RayPacket {
   RenderStats stats;
 };
 
+// PixelRays' affine set-up as the ray set-up kernel reads it: for the near and the far plane,
+// the homogeneous world (x, y, z, w) and index (x, y, z) coordinates of a pixel's point are
+// base + px dx + py dy.
+struct PixelPlanes {
+  double base[2][7], dx[2][7], dy[2][7];
+  double hi[3]; // largest index position per axis (n - 1)
+};
+
+// One packet's pixels for the ray set-up, per lane. A lane with a negative limit gets no ray.
+struct PacketPixels {
+  double px[kMaxLanes], py[kMaxLanes];
+  double limit[kMaxLanes];  // world distance from the near plane where the ray ends (depth)
+  double offset[kMaxLanes]; // where compositing samples sit within their step (jitter)
+  double step = 1;          // world units
+  bool midpoint = true;     // compositing's midpoint grid, else the projections' endpoint grid
+  int count = 0;            // lanes
+};
+
+// The packet's rays exactly as PixelRays::at makes them (same operations, same order, so the
+// same bits), for the scalar code that finishes each lane.
+struct alignas(64) RayLanes {
+  double ox[kMaxLanes], oy[kMaxLanes], oz[kMaxLanes], dx[kMaxLanes], dy[kMaxLanes], dz[kMaxLanes];
+  double wox[kMaxLanes], woy[kMaxLanes], woz[kMaxLanes], wdx[kMaxLanes], wdy[kMaxLanes], wdz[kMaxLanes];
+  double tNear[kMaxLanes], tFar[kMaxLanes];
+};
+
+// Every lane's ray (PixelRays::at with the box clip), and the packet's first sample position,
+// step and sample count on that ray's grid (what renderTilePackets did per lane before).
+void setupPacket(const PixelPlanes& planes, const PacketPixels& pixels, RayLanes& rays, RayPacket& packet);
+
 // The kernels, dispatched to the best SIMD target the CPU has. Each handles all four scalar
 // kinds with trilinear sampling of the bricked copy.
 int lanes(); // rays per packet on the chosen target

@@ -1,0 +1,137 @@
+// The packet path's vector ray set-up (kernels::setupPacket) against the scalar set-up it
+// replaced: for every pixel of several views (oblique, axis-aligned with rays parallel to faces,
+// perspective), with and without depth limits, on every SIMD target this machine supports, the
+// lanes' rays carry exactly PixelRays::at's bits, and the packet's first sample, step and sample
+// count are the sample grid's (SampleGrid.h) for that ray.
+#include <catch2/catch.hpp>
+
+#include "core/Ray.h"
+#include "core/SampleGrid.h"
+#include "core/kernels/Packet.h"
+#include "core_test_helpers.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace voxlab::core;
+using namespace voxlab::core::testing;
+
+namespace {
+
+bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A perspective camera at `eye` looking down -z (OpenGL's projection, inverted by hand).
+FrameGeometry perspective(const int dims[3], int w, int h, Vec3 eye) {
+  FrameGeometry g;
+  const double a = static_cast<double>(w) / h, f = 1.0 / std::tan(0.5 * 40.0 * 3.14159265358979323846 / 180.0);
+  const double n = 1.0, far = 500.0;
+  const double m[16] = {a / f, 0, 0, eye.x, 0, 1 / f, 0, eye.y, 0, 0, 0, -1, 0, 0, (n - far) / (2 * far * n),
+                        (far + n) / (2 * far * n)};
+  // world = T(eye) P^-1: P^-1's rows, with the eye added to x, y, z through w.
+  const double pinv[16] = {a / f, 0, 0, 0, 0, 1 / f, 0, 0, 0, 0, 0, -1, 0, 0, m[14], m[15]};
+  Mat4 p, t;
+  for (int i = 0; i < 16; ++i) p.m[i] = pinv[i];
+  t.m[3] = eye.x, t.m[7] = eye.y, t.m[11] = eye.z;
+  g.worldFromNdc = multiply(t, p);
+  g.viewportWidth = w;
+  g.viewportHeight = h;
+  (void)dims;
+  return g;
+}
+
+void checkView(const FrameGeometry& g, const int dims[3], bool limits, bool midpoint, double step) {
+  const PixelRays rays(g, dims);
+  kernels::PixelPlanes planes;
+  REQUIRE(rays.planes(planes.base, planes.dx, planes.dy));
+  for (int a = 0; a < 3; ++a) planes.hi[a] = dims[a] - 1.0;
+  const int lanes = kernels::lanes();
+  int hits = 0, misses = 0;
+  for (int y = 0; y < g.viewportHeight; ++y) {
+    for (int x0 = 0; x0 < g.viewportWidth; x0 += lanes) {
+      kernels::PacketPixels in;
+      in.step = step;
+      in.midpoint = midpoint;
+      in.count = lanes;
+      for (int l = 0; l < lanes; ++l) {
+        in.px[l] = x0 + l, in.py[l] = y;
+        // Depth limits: none, a short one, and a negative one (no ray) on some lanes.
+        const int x = x0 + l;
+        in.limit[l] = !limits ? INFINITY : (x % 3 == 0 ? 20.0 + x % 7 : (x % 5 == 1 ? -1.0 : INFINITY));
+        in.offset[l] = static_cast<float>(0.125 + 0.05 * (x % 16)); // a float, as the ray caster's are
+      }
+      kernels::RayLanes out;
+      kernels::RayPacket packet{};
+      kernels::setupPacket(planes, in, out, packet);
+      for (int l = 0; l < lanes; ++l) {
+        const Ray r = rays.at(x0 + l, y, in.limit[l]);
+        INFO("pixel " << x0 + l << "," << y << " lane " << l);
+        if (in.limit[l] < 0) {
+          CHECK_FALSE(out.tNear[l] <= out.tFar[l]);
+          CHECK(packet.steps[l] == 0);
+          continue;
+        }
+        REQUIRE(same(out.tNear[l], r.tNear));
+        REQUIRE(same(out.tFar[l], r.tFar));
+        if (!r.hit()) {
+          ++misses;
+          CHECK(packet.steps[l] == 0);
+          continue;
+        }
+        ++hits;
+        const double got[12] = {out.ox[l], out.oy[l], out.oz[l], out.dx[l], out.dy[l], out.dz[l],
+                                out.wox[l], out.woy[l], out.woz[l], out.wdx[l], out.wdy[l], out.wdz[l]};
+        const double want[12] = {r.origin.x, r.origin.y, r.origin.z, r.direction.x, r.direction.y, r.direction.z,
+                                 r.worldOrigin.x, r.worldOrigin.y, r.worldOrigin.z, r.worldDirection.x,
+                                 r.worldDirection.y, r.worldDirection.z};
+        for (int i = 0; i < 12; ++i) REQUIRE(same(got[i], want[i]));
+        Vec3 o;
+        long long n;
+        if (midpoint) {
+          const detail::MidpointGrid grid(r.tNear, r.tFar, step, static_cast<float>(in.offset[l]));
+          o = r.at(grid.at(0));
+          n = grid.n;
+        } else {
+          o = r.at(r.tNear);
+          n = detail::EndpointGrid(r.tNear, r.tFar, step).n + 1;
+        }
+        const Vec3 d = r.direction * step;
+        CHECK(packet.steps[l] == n);
+        if (n == 0) continue; // a ray shorter than a step: no sample of the kernel's, no position
+        CHECK(packet.ox[l] == static_cast<float>(o.x));
+        CHECK(packet.oy[l] == static_cast<float>(o.y));
+        CHECK(packet.oz[l] == static_cast<float>(o.z));
+        CHECK(packet.dx[l] == static_cast<float>(d.x));
+        CHECK(packet.dy[l] == static_cast<float>(d.y));
+        CHECK(packet.dz[l] == static_cast<float>(d.z));
+      }
+    }
+  }
+  // Each view has rays that hit the box and rays that miss it.
+  CHECK(hits > 100);
+  CHECK(misses > 10);
+}
+
+} // namespace
+
+TEST_CASE("the vector ray set-up gives PixelRays::at's rays and the sample grid's lanes on every target",
+          "[kernels][rays]") {
+  const int dims[3] = {30, 26, 22};
+  const double spacing[3] = {1.0, 1.5, 0.7};
+  const std::int64_t targets = kernels::compiledTargets();
+  for (std::int64_t bit = 1; bit != 0 && bit <= targets; bit <<= 1) {
+    if (!(targets & bit)) continue;
+    kernels::forceTarget(bit);
+    INFO("target " << kernels::targetName());
+    SECTION(std::string("oblique, midpoint grid, depth limits: ") + kernels::targetName()) {
+      checkView(rotatedView(dims, 61, 47), dims, true, true, 0.37);
+    }
+    SECTION(std::string("axis-aligned (rays parallel to four faces), endpoint grid: ") + kernels::targetName()) {
+      checkView(orthoDownZ(dims, spacing, 53, 41, 6.0), dims, false, false, 0.5);
+    }
+    SECTION(std::string("perspective, midpoint grid: ") + kernels::targetName()) {
+      checkView(perspective(dims, 64, 48, {14.5, 12.5, 80.0}), dims, true, true, 0.29);
+    }
+  }
+  kernels::forceTarget(0);
+}
