@@ -254,6 +254,12 @@ void RayCaster::prepareSide(bool back) {
   for (std::size_t b = 0; b < bg.fineCount(); ++b) {
     ctx.fineVisible[b] = canSee(bg.fineMinimum(b), bg.fineMaximum(b), st_->gradientFine, b) ? 1 : 0;
   }
+  if (levoy) {
+    ctx.levoyFineHalf.resize(bg.fineCount());
+    for (std::size_t b = 0; b < bg.fineCount(); ++b) ctx.levoyFineHalf[b] = gradientScale * st_->gradientFine[b];
+  } else {
+    ctx.levoyFineHalf.clear();
+  }
   ctx.macroVisible.resize(bg.macroCount());
   for (std::size_t b = 0; b < bg.macroCount(); ++b) {
     ctx.macroVisible[b] = canSee(bg.macroMinimum(b), bg.macroMaximum(b), st_->gradientMacro, b) ? 1 : 0;

@@ -69,6 +69,7 @@ bool RayCaster::preparePackets() {
     const LevoyParams& lp = side.levoy;
     k.levoy = {lp.baseIntensity, lp.radius, lp.color.a, st_->front.maxGradient, lp.color.r, lp.color.g, lp.color.b,
                st_->front.levoyStepAlpha.data(), SideContext::kLevoyLut};
+    if (st_->front.skip && !st_->front.levoyFineHalf.empty()) k.levoy.fineHalf = st_->front.levoyFineHalf.data();
   }
   k.isoValue = side.iso.value;
   k.earlyTerminationAlpha = st_->front.terminationAlpha;

@@ -54,7 +54,10 @@ struct SideContext {
   std::vector<std::uint8_t> visible; // per brick: can this side see anything in it
   std::vector<std::uint8_t> fineVisible; // the same per 4^3-cell block of BrickGrid's fine level
   std::vector<std::uint8_t> macroVisible; // and per 32^3-cell block of its macro level
-  std::uint64_t visibilityKey = 0;        // what the three tables were built for
+  // Levoy: per 4^3-cell block the largest half-width (value units) any sample in it can have,
+  // so a lane farther from the apex value than its block's bound needs no gradient.
+  std::vector<float> levoyFineHalf;
+  std::uint64_t visibilityKey = 0;        // what the tables were built for
   bool skip = false;
   // The opacity at which this side's rays stop: the plan's earlyTermination decides whether
   // there is one (otherwise above any opacity a ray can reach).

@@ -17,7 +17,7 @@ template <typename T, bool Shade> void composite(const KernelFrame& f, RayPacket
   const DI di;
   const TransferLanes& tf = f.transfer;
   compositeMarch<T>(f, p, [&](VF v, VI offset, const Cells& c, MF look, MF& contributes, VF& alpha, VF& r, VF& g,
-                              VF& b) HWY_ATTR {
+                              VF& b) HWY_ATTR __attribute__((always_inline)) {
     const VI e = transferIndex(df, di, tf, v);
     alpha = hn::GatherIndex(df, tf.a, e);
     contributes = hn::And(look, hn::Gt(alpha, hn::Zero(df)));

@@ -30,10 +30,14 @@ template <typename T, bool Shade> void levoy(const KernelFrame& f, RayPacket& p)
   const LevoyLanes& l = f.levoy;
   const VF one = hn::Set(df, 1.0f), lutScale = hn::Set(df, static_cast<float>(l.lutSize - 1));
   compositeMarch<T>(f, p, [&](VF v, VI offset, const Cells& c, MF look, MF& contributes, VF& alpha, VF& r, VF& g,
-                              VF& b) HWY_ATTR {
+                              VF& b) HWY_ATTR __attribute__((always_inline)) {
     // The half-width never exceeds the radius (no gradient exceeds the largest), so only lanes
     // within the radius of the apex value need their gradient.
-    const MF near = hn::And(look, hn::Le(hn::Abs(hn::Sub(v, hn::Set(df, l.base))), hn::Set(df, l.radius)));
+    // Tighter where the block tables are: the half-width the lane's 4^3 block allows.
+    const VF bound = l.fineHalf ? hn::Min(hn::Set(df, l.radius),
+                                          hn::GatherIndex(df, l.fineHalf, blockIndex<kFineShift>(di, c, f.blocks.fineX, f.blocks.fineY)))
+                                : hn::Set(df, l.radius);
+    const MF near = hn::And(look, hn::Le(hn::Abs(hn::Sub(v, hn::Set(df, l.base))), bound));
     if (hn::AllFalse(df, near)) return false;
     VF gx, gy, gz, nx, ny, nz;
     gradient(df, di, f.gradients, offset, c, gx, gy, gz);

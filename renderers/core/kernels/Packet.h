@@ -64,6 +64,9 @@ struct LevoyLanes {
   float r = 1, g = 1, b = 1;
   const float* stepAlpha = nullptr; // per-unit opacity (0..1 in lutSize entries) -> per step
   std::int32_t lutSize = 0;
+  // Per 4^3-cell block (BlockTables' fine level): the largest half-width a sample there can
+  // have (value units). Null: the radius bounds every block.
+  const float* fineHalf = nullptr;
 };
 
 struct KernelFrame {
