@@ -264,6 +264,7 @@ void RayCaster::prepareSide(bool back) {
   for (std::size_t b = 0; b < bg.macroCount(); ++b) {
     ctx.macroVisible[b] = canSee(bg.macroMinimum(b), bg.macroMaximum(b), st_->gradientMacro, b) ? 1 : 0;
   }
+  ctx.everyFineVisible = std::all_of(ctx.fineVisible.begin(), ctx.fineVisible.end(), [](std::uint8_t v) { return v != 0; });
   // Three spare bytes: the SIMD kernels read a flag as a 4-byte gather.
   for (auto* flags : {&ctx.visible, &ctx.fineVisible, &ctx.macroVisible}) flags->resize(flags->size() + 3, 0);
 }

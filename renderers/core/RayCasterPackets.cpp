@@ -33,6 +33,9 @@ bool RayCaster::preparePackets() {
   if (needsGradients && !gradientsValid_) return false;
   k.gradients.data = needsGradients ? st_->gradients.data() : nullptr;
   k.gradients.scale = st_->gradients.decodeScale();
+  // Where every 4^3 block can be seen (a dense volume under a transfer function with no empty
+  // range) the tables cannot skip anything: the kernels then do not read them per sample.
+  const bool nothingToSkip = !isProjection(side.mode) && st_->front.everyFineVisible;
   if (st_->front.skip) {
     k.blocks.coarseX = st_->bricks.bx();
     k.blocks.coarseY = st_->bricks.by();
@@ -45,7 +48,7 @@ bool RayCaster::preparePackets() {
       k.blocks.coarseBound = max ? st_->bricks.maxima() : st_->bricks.minima();
       k.blocks.fineBound = max ? st_->bricks.fineMaxima() : st_->bricks.fineMinima();
       k.blocks.macroBound = max ? st_->bricks.macroMaxima() : st_->bricks.macroMinima();
-    } else {
+    } else if (!nothingToSkip) {
       k.blocks.coarseVisible = st_->front.visible.data();
       k.blocks.fineVisible = st_->front.fineVisible.data();
       k.blocks.macroVisible = st_->front.macroVisible.data();

@@ -58,6 +58,7 @@ struct SideContext {
   // so a lane farther from the apex value than its block's bound needs no gradient.
   std::vector<float> levoyFineHalf;
   std::uint64_t visibilityKey = 0;        // what the tables were built for
+  bool everyFineVisible = false;          // no 4^3 block is empty: nothing to skip
   bool skip = false;
   // The opacity at which this side's rays stop: the plan's earlyTermination decides whether
   // there is one (otherwise above any opacity a ray can reach).
