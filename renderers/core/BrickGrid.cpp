@@ -63,6 +63,15 @@ void BrickGrid::buildMacro() {
       }
 }
 
+#define VOXLAB_MICRO(T) \
+  template void BrickGrid::ranges<T, BrickGrid::kMicro>(const VolumeView<T>&, int&, int&, int&, std::vector<float>&, \
+                                                        std::vector<float>&);
+VOXLAB_MICRO(std::uint8_t)
+VOXLAB_MICRO(std::int16_t)
+VOXLAB_MICRO(std::uint16_t)
+VOXLAB_MICRO(float)
+#undef VOXLAB_MICRO
+
 template void BrickGrid::build<std::uint8_t>(const VolumeView<std::uint8_t>&);
 template void BrickGrid::build<std::int16_t>(const VolumeView<std::int16_t>&);
 template void BrickGrid::build<std::uint16_t>(const VolumeView<std::uint16_t>&);

@@ -64,6 +64,15 @@ public:
     return b < 0 ? 0 : (b >= bricks ? bricks - 1 : b);
   }
 
+  // Value ranges of 2^3-cell blocks (3^3 voxels each), for the packet kernels' per-lane test;
+  // computed on demand and not kept (as floats they would cost a byte a voxel).
+  static constexpr int kMicro = 2;
+  template <typename T>
+  static void microRanges(const VolumeView<T>& v, int& nx, int& ny, int& nz, std::vector<float>& lo,
+                          std::vector<float>& hi) {
+    ranges<T, kMicro>(v, nx, ny, nz, lo, hi);
+  }
+
 private:
   template <typename T, int B>
   static void ranges(const VolumeView<T>& v, int& nx, int& ny, int& nz, std::vector<float>& lo,

@@ -112,16 +112,17 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v, Gradien
 
 std::vector<float> GradientVolume::blockMaxima(int shift, int blocksX, int blocksY, int blocksZ) const {
   // Block b of 2^shift cells holds voxels [b 2^s, (b + 1) 2^s] per axis: the 4-voxel groups
-  // from b 2^(s-2) up to and including the one holding its last voxel.
-  const int per = 1 << (shift - 2);
+  // from the one holding its first voxel up to and including the one holding its last (for
+  // blocks smaller than a group, a bound over a little more than the block).
+  auto first = [shift](int b) { return (b << shift) >> 2; };
   std::vector<float> out(static_cast<std::size_t>(blocksX) * blocksY * blocksZ, 0.0f);
   for (int k = 0; k < blocksZ; ++k)
     for (int j = 0; j < blocksY; ++j)
       for (int i = 0; i < blocksX; ++i) {
         float m = 0.0f;
-        for (int c = k * per; c <= std::min(qz_ - 1, (k + 1) * per); ++c)
-          for (int b = j * per; b <= std::min(qy_ - 1, (j + 1) * per); ++b)
-            for (int a = i * per; a <= std::min(qx_ - 1, (i + 1) * per); ++a)
+        for (int c = first(k); c <= std::min(qz_ - 1, first(k + 1)); ++c)
+          for (int b = first(j); b <= std::min(qy_ - 1, first(j + 1)); ++b)
+            for (int a = first(i); a <= std::min(qx_ - 1, first(i + 1)); ++a)
               m = std::max(m, quadMax_[(static_cast<std::size_t>(c) * qy_ + b) * qx_ + a]);
         out[(static_cast<std::size_t>(k) * blocksY + j) * blocksX + i] = m;
       }

@@ -42,6 +42,9 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
   CubicSampler<T, CubicKernel::CatmullRom> catmullRom;
   void buildGradients(GradientVolume& g, GradientFilter filter) const override { g.build(view, filter); }
   void buildBricks(BrickGrid& b) const override { b.build(view); }
+  void microRanges(int dims[3], std::vector<float>& lo, std::vector<float>& hi) const override {
+    BrickGrid::microRanges(view, dims[0], dims[1], dims[2], lo, hi);
+  }
   void buildBricked() override {
     if (bricked.empty()) bricked.build(view);
     linear.b = &bricked;
@@ -264,9 +267,19 @@ void RayCaster::prepareSide(bool back) {
   for (std::size_t b = 0; b < bg.macroCount(); ++b) {
     ctx.macroVisible[b] = canSee(bg.macroMinimum(b), bg.macroMaximum(b), st_->gradientMacro, b) ? 1 : 0;
   }
+  ctx.microVisible.clear();
+  if (!back && (p.mode == RenderMode::Composite || levoy)) {
+    std::vector<float> lo, hi;
+    bound_->microRanges(ctx.microDims, lo, hi);
+    const std::vector<float> gradient =
+        levoy ? st_->gradients.blockMaxima(1, ctx.microDims[0], ctx.microDims[1], ctx.microDims[2]) : std::vector<float>{};
+    ctx.microVisible.resize(lo.size());
+    for (std::size_t b = 0; b < lo.size(); ++b) ctx.microVisible[b] = canSee(lo[b], hi[b], gradient, b) ? 1 : 0;
+  }
   ctx.everyFineVisible = std::all_of(ctx.fineVisible.begin(), ctx.fineVisible.end(), [](std::uint8_t v) { return v != 0; });
   // Three spare bytes: the SIMD kernels read a flag as a 4-byte gather.
   for (auto* flags : {&ctx.visible, &ctx.fineVisible, &ctx.macroVisible}) flags->resize(flags->size() + 3, 0);
+  if (!ctx.microVisible.empty()) ctx.microVisible.resize(ctx.microVisible.size() + 3, 0);
 }
 
 void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometry) {
@@ -376,7 +389,8 @@ std::size_t RayCaster::derivedBytes() const {
   std::size_t n = bound_ ? bound_->brickedBytes() : 0;
   if (gradientsValid_) n += st_->gradients.bytes();
   if (bricksValid_) n += st_->bricks.bytes();
-  for (const SideContext* c : {&st_->front, &st_->back}) n += c->visible.size() + c->fineVisible.size() + c->macroVisible.size();
+  for (const SideContext* c : {&st_->front, &st_->back}) n += c->visible.size() + c->fineVisible.size() + c->macroVisible.size() + c->microVisible.size() +
+                                                                 c->levoyFineHalf.size() * sizeof(float);
   return n;
 }
 

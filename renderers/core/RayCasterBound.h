@@ -18,6 +18,7 @@ struct RayCaster::Bound {
   virtual ~Bound() = default;
   virtual void buildGradients(GradientVolume& g, GradientFilter filter) const = 0;
   virtual void buildBricks(BrickGrid& b) const = 0;
+  virtual void microRanges(int dims[3], std::vector<float>& lo, std::vector<float>& hi) const = 0;
   virtual void buildBricked() = 0; // the bricked copy trilinear sampling reads
   virtual const void* sampler(Interpolation i) const = 0;
   virtual SegmentFn segment(RenderMode mode, Interpolation i, bool shade) const = 0;

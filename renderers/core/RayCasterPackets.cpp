@@ -49,6 +49,11 @@ bool RayCaster::preparePackets() {
       k.blocks.fineBound = max ? st_->bricks.fineMaxima() : st_->bricks.fineMinima();
       k.blocks.macroBound = max ? st_->bricks.macroMaxima() : st_->bricks.macroMinima();
     } else if (!nothingToSkip) {
+      if (!st_->front.microVisible.empty()) {
+        k.blocks.microVisible = st_->front.microVisible.data();
+        k.blocks.microX = st_->front.microDims[0];
+        k.blocks.microY = st_->front.microDims[1];
+      }
       k.blocks.coarseVisible = st_->front.visible.data();
       k.blocks.fineVisible = st_->front.fineVisible.data();
       k.blocks.macroVisible = st_->front.macroVisible.data();

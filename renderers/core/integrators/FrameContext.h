@@ -57,6 +57,10 @@ struct SideContext {
   // Levoy: per 4^3-cell block the largest half-width (value units) any sample in it can have,
   // so a lane farther from the apex value than its block's bound needs no gradient.
   std::vector<float> levoyFineHalf;
+  // The front side's visibility per 2^3-cell block (composite and Levoy on the packet path), and
+  // that level's blocks per axis.
+  std::vector<std::uint8_t> microVisible;
+  int microDims[3] = {0, 0, 0};
   std::uint64_t visibilityKey = 0;        // what the tables were built for
   bool everyFineVisible = false;          // no 4^3 block is empty: nothing to skip
   bool skip = false;

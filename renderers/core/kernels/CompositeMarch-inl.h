@@ -31,20 +31,52 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
   maxSteps(di, rays, kEnd);
   RenderStats& st = p.stats;
   MF alive = hn::Lt(A, threshold);
+  // Inside visible blocks the next step's cell and 4^3 flags are read ahead, while this step's
+  // samples load: the flags' gather then no longer stalls the branch that needs them.
+  bool ahead = false;
+  Cells cAhead;
+  VF xAhead, yAhead, zAhead;
+  MF seenAhead;
   for (std::int32_t k = 0; k < kEnd;) {
     const MF active = hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps)));
     if (hn::AllFalse(df, active)) break;
-    rays.at(hn::Set(df, static_cast<float>(k)));
-    const Cells c = locate(df, di, f.volume, rays);
+    Cells c;
+    MF seen;
+    if (ahead) {
+      rays.px = xAhead, rays.py = yAhead, rays.pz = zAhead;
+      c = cAhead;
+      seen = seenAhead;
+      ahead = false;
+    } else {
+      rays.at(hn::Set(df, static_cast<float>(k)));
+      c = locate(df, di, f.volume, rays);
+      if (bt.fineVisible) seen = gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY));
+    }
     MF look = active;
     if (bt.fineVisible) {
-      look = hn::And(active, gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY)));
+      look = hn::And(active, seen);
       if (hn::AllFalse(df, look)) {
         k += jumpInvisible(df, di, bt, exit, rays, c, active, k, st.samplesSkipped,
                            [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.coarseVisible, i); },
                            [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.macroVisible, i); });
         st.samplesSkipped += count(df, active);
         continue;
+      }
+      rays.positionsAt(hn::Set(df, static_cast<float>(k + 1)), xAhead, yAhead, zAhead);
+      {
+        Rays next = rays;
+        next.px = xAhead, next.py = yAhead, next.pz = zAhead;
+        cAhead = locate(df, di, f.volume, next);
+      }
+      seenAhead = gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, cAhead, bt.fineX, bt.fineY));
+      ahead = true;
+      if (bt.microVisible) { // the lanes' 2^3 blocks, where their 4^3 blocks can be seen
+        look = hn::And(look, gatherFlag(df, di, bt.microVisible, blockIndex<kMicroShift>(di, c, bt.microX, bt.microY)));
+        if (hn::AllFalse(df, look)) {
+          st.samplesSkipped += count(df, active);
+          ++k;
+          continue;
+        }
       }
       st.samplesSkipped += count(df, hn::AndNot(look, active));
     }

@@ -33,6 +33,10 @@ struct BlockTables {
   // A macro level of 32^3-cell blocks, looked at only where a brick is empty, for long jumps.
   const std::uint8_t* macroVisible = nullptr;
   const float* macroBound = nullptr;
+  // The finest level, 2^3-cell blocks: a lane whose block is invisible is not interpolated
+  // (composite and Levoy). Null: not used.
+  const std::uint8_t* microVisible = nullptr;
+  std::int32_t microX = 1, microY = 1;
   std::int32_t coarseX = 1, coarseY = 1; // bricks per row / per slice row count
   std::int32_t fineX = 1, fineY = 1;
   std::int32_t macroX = 1, macroY = 1;

@@ -32,7 +32,7 @@ using MF = hn::Mask<DF>;
 // BrickedVolume's storage: 16^3 cells per brick stored as 17^3 voxels. The block tables' coarse
 // level (BrickGrid) has 8^3-cell bricks and its fine level 4^3-cell blocks.
 constexpr int kStorageShift = 4, kEdge = (1 << kStorageShift) + 1, kBrickVoxels = kEdge * kEdge * kEdge;
-constexpr int kCoarseShift = 3, kFineShift = 2, kMacroShift = 5;
+constexpr int kCoarseShift = 3, kFineShift = 2, kMacroShift = 5, kMicroShift = 1;
 
 struct Cells {
   VI i, j, k;
@@ -53,6 +53,11 @@ struct Rays {
     px = hn::Add(ox, hn::Mul(kf, dx));
     py = hn::Add(oy, hn::Mul(kf, dy));
     pz = hn::Add(oz, hn::Mul(kf, dz));
+  }
+  HWY_INLINE void positionsAt(VF kf, VF& x, VF& y, VF& z) const { // the same without moving
+    x = hn::Add(ox, hn::Mul(kf, dx));
+    y = hn::Add(oy, hn::Mul(kf, dy));
+    z = hn::Add(oz, hn::Mul(kf, dz));
   }
 };
 
