@@ -307,6 +307,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
     bricksValid_ = true;
     ++brickBuilds_;
     st_->gradientBoundsValid = false;
+    st_->microBoundValid = false;
   }
   st_->frame = FrameContext{};
   st_->frame.gradients = gradientsValid_ ? &st_->gradients : nullptr;
@@ -389,6 +390,7 @@ std::size_t RayCaster::derivedBytes() const {
   std::size_t n = bound_ ? bound_->brickedBytes() : 0;
   if (gradientsValid_) n += st_->gradients.bytes();
   if (bricksValid_) n += st_->bricks.bytes();
+  n += st_->microBound.size() * sizeof(float);
   for (const SideContext* c : {&st_->front, &st_->back}) n += c->visible.size() + c->fineVisible.size() + c->macroVisible.size() + c->microVisible.size() +
                                                                  c->levoyFineHalf.size() * sizeof(float);
   return n;

@@ -45,6 +45,11 @@ struct RayCaster::Derived {
   // built on first use after the gradients or bricks change.
   std::vector<float> gradientFine, gradientCoarse, gradientMacro;
   bool gradientBoundsValid = false;
+  // MIP / MinIP on the packet path: the maximum (or minimum) per 2^3-cell block, built on the
+  // first projection frame after the bricks change (half a byte a voxel).
+  std::vector<float> microBound;
+  int microDims[3] = {0, 0, 0};
+  bool microBoundMax = true, microBoundValid = false;
 };
 
 // A fixed offset in [0, 1) per viewport pixel (an integer hash), so jittered images do not

@@ -48,6 +48,17 @@ bool RayCaster::preparePackets() {
       k.blocks.coarseBound = max ? st_->bricks.maxima() : st_->bricks.minima();
       k.blocks.fineBound = max ? st_->bricks.fineMaxima() : st_->bricks.fineMinima();
       k.blocks.macroBound = max ? st_->bricks.macroMaxima() : st_->bricks.macroMinima();
+      if (!st_->microBoundValid || st_->microBoundMax != max) {
+        std::vector<float> lo, hi;
+        bound_->microRanges(st_->microDims, lo, hi);
+        st_->microBound = max ? std::move(hi) : std::move(lo);
+        st_->microBound.resize(st_->microBound.size() + 1, 0.0f); // a gather may read one past
+        st_->microBoundMax = max;
+        st_->microBoundValid = true;
+      }
+      k.blocks.microBound = st_->microBound.data();
+      k.blocks.microX = st_->microDims[0];
+      k.blocks.microY = st_->microDims[1];
     } else if (!nothingToSkip) {
       if (!st_->front.microVisible.empty()) {
         k.blocks.microVisible = st_->front.microVisible.data();

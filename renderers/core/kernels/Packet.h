@@ -36,6 +36,7 @@ struct BlockTables {
   // The finest level, 2^3-cell blocks: a lane whose block is invisible is not interpolated
   // (composite and Levoy). Null: not used.
   const std::uint8_t* microVisible = nullptr;
+  const float* microBound = nullptr; // projections: the block's maximum (MIP) or minimum (MinIP)
   std::int32_t microX = 1, microY = 1;
   std::int32_t coarseX = 1, coarseY = 1; // bricks per row / per slice row count
   std::int32_t fineX = 1, fineY = 1;

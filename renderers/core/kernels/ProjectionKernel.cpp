@@ -53,6 +53,14 @@ template <typename T, bool Max> void project(const KernelFrame& f, RayPacket& p)
           skipped += count(df, active);
           continue;
         }
+        if (bt.microBound) { // the lanes' 2^3 blocks, where their 4^3 blocks can still win
+          look = hn::And(look, beats(hn::GatherIndex(df, bt.microBound, blockIndex<kMicroShift>(di, c, bt.microX, bt.microY)), best));
+          if (hn::AllFalse(df, look)) {
+            skipped += count(df, active);
+            k += stride;
+            continue;
+          }
+        }
         skipped += count(df, hn::AndNot(look, active));
       }
       const VF v = trilinear<T>(df, di, f.volume.data, cellOffset(di, f.volume, c), c);
