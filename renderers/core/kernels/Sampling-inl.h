@@ -100,14 +100,34 @@ HWY_INLINE MF gatherFlag(DF df, DI di, const std::uint8_t* table, VI index) {
 
 HWY_INLINE VF lerp(VF a, VF b, VF t) { return hn::Add(a, hn::Mul(t, hn::Sub(b, a))); }
 
+// The 4-byte words at `index` and `index + 1` of every lane (two x-neighbouring corners) with
+// 64-bit gathers: half the gathered elements of two 32-bit gathers.
+HWY_INLINE void gatherPair(DI di, const std::int32_t* base, VI index, VI& first, VI& second) {
+#if HWY_TARGET == HWY_SCALAR
+  first = hn::GatherIndex(di, base, index);
+  second = hn::GatherIndex(di, base, hn::Add(index, hn::Set(di, 1)));
+#else
+  const hn::Half<DI> dh;
+  const hn::Rebind<std::int64_t, decltype(dh)> d64;
+  const auto* words = reinterpret_cast<const std::int64_t*>(base);
+  const auto lo = hn::GatherOffset(d64, words, hn::ShiftLeft<2>(hn::PromoteTo(d64, hn::LowerHalf(dh, index))));
+  const auto hi = hn::GatherOffset(d64, words, hn::ShiftLeft<2>(hn::PromoteTo(d64, hn::UpperHalf(dh, index))));
+  first = hn::ConcatEven(di, hn::BitCast(di, hi), hn::BitCast(di, lo)); // little-endian: low word first
+  second = hn::ConcatOdd(di, hn::BitCast(di, hi), hn::BitCast(di, lo));
+#endif
+}
+
 // The trilinear value at each lane's cell, for 16-bit, 8-bit and float voxels.
 template <typename T> HWY_INLINE VF trilinear(DF df, DI di, const void* data, VI offset, const Cells& c) {
   if constexpr (std::is_same_v<T, float>) {
-    const float* p = static_cast<const float*>(data);
-    auto at = [&](int o) HWY_ATTR { return hn::GatherIndex(df, p, hn::Add(offset, hn::Set(di, o))); };
+    const auto* p = static_cast<const std::int32_t*>(data);
+    auto row = [&](int o) HWY_ATTR { // the corners at o and o + 1 as one pair gather, lerped in x
+      VI a, b;
+      gatherPair(di, p, hn::Add(offset, hn::Set(di, o)), a, b);
+      return lerp(hn::BitCast(df, a), hn::BitCast(df, b), c.fx);
+    };
     constexpr int dy = kEdge, dz = kEdge * kEdge;
-    const VF c00 = lerp(at(0), at(1), c.fx), c10 = lerp(at(dy), at(dy + 1), c.fx);
-    const VF c01 = lerp(at(dz), at(dz + 1), c.fx), c11 = lerp(at(dz + dy), at(dz + dy + 1), c.fx);
+    const VF c00 = row(0), c10 = row(dy), c01 = row(dz), c11 = row(dz + dy);
     return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
   } else {
     // The x-neighbouring corners of a row as one 4-byte gather, split into its two voxels.
@@ -143,8 +163,7 @@ HWY_INLINE void gradient(DF df, DI di, const GradientLayout& g, VI offset, const
   struct Corner {
     VF x, y, z;
   };
-  auto corner = [&](int o) HWY_ATTR {
-    const VI w = hn::GatherIndex(di, base, hn::Add(offset, hn::Set(di, o)));
+  auto decode = [&](VI w) HWY_ATTR {
     const VF m = hn::ConvertTo(df, hn::BitCast(di, hn::ShiftRight<24>(hn::BitCast(DU(), w))));
     const VF s = hn::Mul(hn::Mul(m, m), scale);
     return Corner{hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<24>(w))), s),
@@ -152,8 +171,13 @@ HWY_INLINE void gradient(DF df, DI di, const GradientLayout& g, VI offset, const
                   hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<8>(w))), s)};
   };
   constexpr int dy = kEdge, dz = kEdge * kEdge;
-  const Corner k000 = corner(0), k100 = corner(1), k010 = corner(dy), k110 = corner(dy + 1);
-  const Corner k001 = corner(dz), k101 = corner(dz + 1), k011 = corner(dz + dy), k111 = corner(dz + dy + 1);
+  VI w[8]; // corners 000, 100, 010, 110, 001, 101, 011, 111: x-neighbours as one pair gather
+  gatherPair(di, base, offset, w[0], w[1]);
+  gatherPair(di, base, hn::Add(offset, hn::Set(di, dy)), w[2], w[3]);
+  gatherPair(di, base, hn::Add(offset, hn::Set(di, dz)), w[4], w[5]);
+  gatherPair(di, base, hn::Add(offset, hn::Set(di, dz + dy)), w[6], w[7]);
+  const Corner k000 = decode(w[0]), k100 = decode(w[1]), k010 = decode(w[2]), k110 = decode(w[3]);
+  const Corner k001 = decode(w[4]), k101 = decode(w[5]), k011 = decode(w[6]), k111 = decode(w[7]);
   auto axis = [&](VF Corner::*a) HWY_ATTR {
     const VF c00 = lerp(k000.*a, k100.*a, c.fx), c10 = lerp(k010.*a, k110.*a, c.fx);
     const VF c01 = lerp(k001.*a, k101.*a, c.fx), c11 = lerp(k011.*a, k111.*a, c.fx);
