@@ -274,7 +274,15 @@ void RayCaster::prepareSide(bool back) {
     const std::vector<float> gradient =
         levoy ? st_->gradients.blockMaxima(1, ctx.microDims[0], ctx.microDims[1], ctx.microDims[2]) : std::vector<float>{};
     ctx.microVisible.resize(lo.size());
-    for (std::size_t b = 0; b < lo.size(); ++b) ctx.microVisible[b] = canSee(lo[b], hi[b], gradient, b) ? 1 : 0;
+    // Bit 0: this 2^3 block can be seen; bit 1: its 4^3 block can (one gather reads both).
+    const int* md = ctx.microDims;
+    for (int k = 0; k < md[2]; ++k)
+      for (int j = 0; j < md[1]; ++j)
+        for (int i = 0; i < md[0]; ++i) {
+          const std::size_t b = (static_cast<std::size_t>(k) * md[1] + j) * md[0] + i;
+          const bool fine = ctx.fineVisible[st_->bricks.fineIndex(2 * i, 2 * j, 2 * k)] != 0;
+          ctx.microVisible[b] = static_cast<std::uint8_t>((fine && canSee(lo[b], hi[b], gradient, b) ? 1 : 0) | (fine ? 2 : 0));
+        }
   }
   ctx.everyFineVisible = std::all_of(ctx.fineVisible.begin(), ctx.fineVisible.end(), [](std::uint8_t v) { return v != 0; });
   // Three spare bytes: the SIMD kernels read a flag as a 4-byte gather.

@@ -31,30 +31,25 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
   maxSteps(di, rays, kEnd);
   RenderStats& st = p.stats;
   MF alive = hn::Lt(A, threshold);
-  // Inside visible blocks the next step's cell and 4^3 flags are read ahead, while this step's
-  // samples load: the flags' gather then no longer stalls the branch that needs them.
-  bool ahead = false;
-  Cells cAhead;
-  VF xAhead, yAhead, zAhead;
-  MF seenAhead;
   for (std::int32_t k = 0; k < kEnd;) {
     const MF active = hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps)));
     if (hn::AllFalse(df, active)) break;
-    Cells c;
-    MF seen;
-    if (ahead) {
-      rays.px = xAhead, rays.py = yAhead, rays.pz = zAhead;
-      c = cAhead;
-      seen = seenAhead;
-      ahead = false;
-    } else {
-      rays.at(hn::Set(df, static_cast<float>(k)));
-      c = locate(df, di, f.volume, rays);
-      if (bt.fineVisible) seen = gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY));
-    }
+    rays.at(hn::Set(df, static_cast<float>(k)));
+    const Cells c = locate(df, di, f.volume, rays);
     MF look = active;
     if (bt.fineVisible) {
-      look = hn::And(active, seen);
+      // One gather for both levels where the micro level is there: its byte holds the 2^3
+      // block's flag (bit 0) and its 4^3 block's (bit 1).
+      MF fine, micro;
+      if (bt.microVisible) {
+        const VI w = hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(bt.microVisible),
+                                      blockIndex<kMicroShift>(di, c, bt.microX, bt.microY));
+        fine = hn::RebindMask(df, hn::Ne(hn::And(w, hn::Set(di, 2)), hn::Zero(di)));
+        micro = hn::RebindMask(df, hn::Ne(hn::And(w, hn::Set(di, 1)), hn::Zero(di)));
+      } else {
+        fine = micro = gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY));
+      }
+      look = hn::And(active, fine);
       if (hn::AllFalse(df, look)) {
         k += jumpInvisible(df, di, bt, exit, rays, c, active, k, st.samplesSkipped,
                            [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.coarseVisible, i); },
@@ -62,21 +57,11 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
         st.samplesSkipped += count(df, active);
         continue;
       }
-      rays.positionsAt(hn::Set(df, static_cast<float>(k + 1)), xAhead, yAhead, zAhead);
-      {
-        Rays next = rays;
-        next.px = xAhead, next.py = yAhead, next.pz = zAhead;
-        cAhead = locate(df, di, f.volume, next);
-      }
-      seenAhead = gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, cAhead, bt.fineX, bt.fineY));
-      ahead = true;
-      if (bt.microVisible) { // the lanes' 2^3 blocks, where their 4^3 blocks can be seen
-        look = hn::And(look, gatherFlag(df, di, bt.microVisible, blockIndex<kMicroShift>(di, c, bt.microX, bt.microY)));
-        if (hn::AllFalse(df, look)) {
-          st.samplesSkipped += count(df, active);
-          ++k;
-          continue;
-        }
+      look = hn::And(look, micro); // the lanes' 2^3 blocks, where their 4^3 blocks can be seen
+      if (hn::AllFalse(df, look)) {
+        st.samplesSkipped += count(df, active);
+        ++k;
+        continue;
       }
       st.samplesSkipped += count(df, hn::AndNot(look, active));
     }
