@@ -46,8 +46,19 @@ template <typename T> Gradient gradientOf(const VolumeView<T>& v, GradientFilter
 }
 } // namespace
 
+namespace {
+// |(x, y, z)| in float, or through double where the float squares overflow (values near
+// 3e38 have gradients whose squares exceed float though the length does not).
+float lengthOf(float x, float y, float z) {
+  const float f = std::sqrt(x * x + y * y + z * z);
+  if (f <= FLT_MAX || !(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) return f;
+  const double d = std::sqrt(static_cast<double>(x) * x + static_cast<double>(y) * y + static_cast<double>(z) * z);
+  return static_cast<float>(d); // Inf only if the length itself exceeds float
+}
+} // namespace
+
 std::uint32_t GradientVolume::encode(float x, float y, float z, float maxMagnitude) {
-  const float len = std::sqrt(x * x + y * y + z * z);
+  const float len = lengthOf(x, y, z);
   if (!(len > 0.0f) || !(len <= FLT_MAX) || !(maxMagnitude > 0.0f)) return 0; // flat, NaN or Inf
   auto q = [&](float c) {
     const long r = std::lround(127.0f * c / len);
@@ -68,7 +79,7 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v, Gradien
   const float sx = static_cast<float>(1.0 / v.spacing[0]);
   const float sy = static_cast<float>(1.0 / v.spacing[1]);
   const float sz = static_cast<float>(1.0 / v.spacing[2]);
-  float maxSq = 0.0f, maxIndexSq = 0.0f;
+  float maxSq = 0.0f, maxIndexSq = 0.0f, bigIndex = 0.0f, bigWorld = 0.0f;
   for (int z = 0; z < nz_; ++z)
     for (int y = 0; y < ny_; ++y)
       for (int x = 0; x < nx_; ++x) {
@@ -77,9 +88,14 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v, Gradien
         const float m = wx * wx + wy * wy + wz * wz, mi = g.x * g.x + g.y * g.y + g.z * g.z;
         if (m > maxSq && m <= FLT_MAX) maxSq = m; // skips NaN and Inf (next to non-finite voxels)
         if (mi > maxIndexSq && mi <= FLT_MAX) maxIndexSq = mi;
+        if (!(mi <= FLT_MAX) || !(m <= FLT_MAX)) { // squares beyond float: the lengths themselves may still fit
+          const float l = lengthOf(g.x, g.y, g.z), lw = lengthOf(wx, wy, wz);
+          if (l > bigIndex && l <= FLT_MAX) bigIndex = l;
+          if (lw > bigWorld && lw <= FLT_MAX) bigWorld = lw;
+        }
       }
-  maxMagnitude_ = std::isfinite(maxSq) ? std::sqrt(maxSq) : 0.0f;
-  const float maxIndex = std::sqrt(maxIndexSq);
+  maxMagnitude_ = std::max(std::isfinite(maxSq) ? std::sqrt(maxSq) : 0.0f, bigWorld);
+  const float maxIndex = std::max(std::sqrt(maxIndexSq), bigIndex);
   decodeScale_ = maxIndex > 0.0f ? static_cast<float>(static_cast<double>(maxIndex) / (255.0 * 255.0 * 127.0)) : 0.0f;
   // Pass 2: packed into BrickedVolume's bricks; the apron repeats the border voxels.
   auto bricks = [](int n) { return std::max(1, (n - 1 + kCells - 1) / kCells); };
@@ -102,7 +118,7 @@ template <typename T> void GradientVolume::build(const VolumeView<T>& v, Gradien
               const int vz = std::min(bk * kCells + z, nz_ - 1);
               const Gradient g = gradientOf(v, filter, vx, vy, vz);
               *out = encode(g.x, g.y, g.z, maxIndex);
-              const float m = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
+              const float m = lengthOf(g.x, g.y, g.z);
               if (m <= FLT_MAX) { // NaN and Inf gradients are stored as flat
                 float& q = quadMax_[(static_cast<std::size_t>(vz >> 2) * qy_ + (vy >> 2)) * qx_ + (vx >> 2)];
                 q = std::max(q, 1.007f * m + slack);

@@ -19,6 +19,16 @@ inline Vec3 cross(Vec3 a, Vec3 b) {
 }
 inline double length(Vec3 a) { return std::sqrt(dot(a, a)); }
 
+// |(x, y, z)| in float from its square `len2`; where the squares overflow float (gradients of
+// values near 3e38) the vector is scaled by its largest component first. The SIMD kernels'
+// lengthFrom does the same operations.
+inline float safeLength(float len2, float x, float y, float z) {
+  if (len2 <= 3.40282347e38f) return std::sqrt(len2);
+  const float big = std::fmax(std::fabs(x), std::fmax(std::fabs(y), std::fabs(z)));
+  const float inv = 1.0f / big, sx = x * inv, sy = y * inv, sz = z * inv;
+  return big * std::sqrt(sx * sx + sy * sy + sz * sz);
+}
+
 // Row-major 4x4 matrix acting on column vectors: p' = M p.
 struct Mat4 {
   double m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};

@@ -71,7 +71,8 @@ bool RayCaster::preparePackets() {
     }
   }
   const TransferTable& t = st_->front.stepTable;
-  k.transfer = {st_->front.planeRgb.data(), st_->front.planeA.data(), t.lookupLo(), t.lookupScale(), t.lookupLast()};
+  k.transfer = {st_->front.planeRgb.data(), st_->front.planeA.data(), t.lookupLo(), t.lookupScale(), t.lookupLast(),
+                t.lookupPre()};
   k.shade = plan_.front.shading;
   for (int i = 0; i < 9; ++i) k.shading.normalFromIndex[i] = st_->frame.normalFromIndexF[i];
   for (int a = 0; a < 3; ++a) k.shading.toLight[a] = st_->frame.toLight[a];

@@ -68,7 +68,7 @@ struct HeadlightShader {
     constexpr float kFlat2 = static_cast<float>(kFlatGradient * kFlatGradient);
     if (len2 > kFlat2) {
       const float ndote = normal[0] * toEye[0] + normal[1] * toEye[1] + normal[2] * toEye[2];
-      float ndotl = std::fabs(ndote) / std::sqrt(len2); // two-sided
+      float ndotl = std::fabs(ndote) / safeLength(len2, normal[0], normal[1], normal[2]); // two-sided
       ndotl = ndotl < 1.0f ? ndotl : 1.0f;
       diffuse = ndotl;
       spec = lighting.specular * highlight(ndotl);
@@ -84,7 +84,7 @@ struct HeadlightShader {
 inline float levoyOpacity(const LevoyParams& p, float value, float gradient, float maxGradient) {
   const float d = std::fabs(value - p.baseIntensity);
   const float halfWidth = maxGradient > 0.0f && gradient > 0.0f && p.radius > 0.0f
-                              ? p.radius * gradient / maxGradient
+                              ? p.radius * (gradient / maxGradient) // the ratio first: no overflow near 3e38
                               : 0.0f;
   if (!(halfWidth > 0.0f)) {
     return d == 0.0f ? p.color.a : 0.0f;

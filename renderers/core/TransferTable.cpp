@@ -10,9 +10,16 @@ TransferTable::TransferTable(double lo, double hi, std::vector<Rgba> entries)
   if (entries_.empty()) {
     entries_.push_back(Rgba{});
   }
-  loF_ = static_cast<float>(lo);
   last_ = static_cast<float>(entries_.size() - 1);
-  scale_ = hi > lo ? static_cast<float>(last_ / (hi - lo)) : 0.0f;
+  // Values are scaled by pre (a power of two: exact) before the offset, so that neither the
+  // offset v - lo (ranges near +-3.4e38) nor the scale (ranges of denormals) overflows float.
+  const double width = hi - lo;
+  if (hi > lo && std::isfinite(width)) {
+    if (width > 1e37) pre_ = 0x1p-32f;
+    else if (static_cast<double>(last_) / width > 1e37) pre_ = 0x1p+96f;
+  }
+  loF_ = static_cast<float>(lo * pre_);
+  scale_ = hi > lo ? static_cast<float>(last_ / (width * pre_)) : 0.0f;
   countVisible();
 }
 
@@ -30,7 +37,7 @@ bool TransferTable::anyOpacity(float vlo, float vhi) const {
 }
 
 std::size_t TransferTable::entryIndex(float v, bool up) const {
-  float x = (v - static_cast<float>(lo_)) * scale_;
+  float x = (v * pre_ - loF_) * scale_;
   x = std::clamp(x, 0.0f, last_);
   return static_cast<std::size_t>(up ? std::ceil(x) : std::floor(x));
 }

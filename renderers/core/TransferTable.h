@@ -21,7 +21,7 @@ public:
 
   // Nearest entry; values below lo / above hi clamp to the ends; NaN maps to the first entry.
   const Rgba& lookup(float v) const {
-    float x = (v - loF_) * scale_; // all float: no conversion on the sample path
+    float x = (v * pre_ - loF_) * scale_; // all float: no conversion on the sample path
     x = x > 0.0f ? x : 0.0f;
     x = x < last_ ? x : last_;
     return entries_[static_cast<std::size_t>(x + 0.5f)];
@@ -39,7 +39,10 @@ public:
   bool anyOpacity(float vlo, float vhi) const;
 
   bool empty() const { return entries_.empty(); }
-  // lookup()'s arithmetic, for the SIMD kernels: index = clamp((v - lo) * scale, 0, last) + 0.5.
+  // lookup()'s arithmetic, for the SIMD kernels: index = clamp((v pre - lo) * scale, 0, last) + 0.5.
+  // pre is 1 unless the range is too wide or too narrow for float (then a power of two that
+  // brings it back, and lo is the range's low end times it).
+  float lookupPre() const { return pre_; }
   float lookupLo() const { return loF_; }
   float lookupScale() const { return scale_; }
   float lookupLast() const { return last_; }
@@ -53,7 +56,7 @@ private:
   std::size_t entryIndex(float v, bool up) const;
   double lo_ = 0, hi_ = 1;
   float loF_ = 0;
-  float scale_ = 0, last_ = 0;
+  float scale_ = 0, last_ = 0, pre_ = 1;
   std::vector<Rgba> entries_{Rgba{}};
   std::vector<std::uint32_t> visibleBefore_{0, 0}; // entries with opacity > 0 before index i
 };

@@ -115,7 +115,7 @@ template <class S> float worldGradient(const S& s, const FrameContext& f, const 
   const float* m = f.normalFromIndexF;
   const float x = m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, y = m[3] * gi.x + m[4] * gi.y + m[5] * gi.z;
   const float z = m[6] * gi.x + m[7] * gi.y + m[8] * gi.z;
-  return std::sqrt(x * x + y * y + z * z);
+  return safeLength(x * x + y * y + z * z, x, y, z);
 }
 
 // Samplers whose cells the projections test against the fine block ranges first.

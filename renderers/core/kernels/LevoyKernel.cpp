@@ -17,7 +17,7 @@ HWY_INLINE VF levoyOpacity(DF df, const LevoyLanes& l, VF v, VF gradient) {
   const VF d = hn::Abs(hn::Sub(v, hn::Set(df, l.base)));
   const VF apex = hn::Set(df, l.apexAlpha), zero = hn::Zero(df);
   const bool scaled = l.maxGradient > 0.0f && l.radius > 0.0f;
-  const VF half = scaled ? hn::Div(hn::Mul(hn::Set(df, l.radius), gradient), hn::Set(df, l.maxGradient)) : zero;
+  const VF half = scaled ? hn::Mul(hn::Set(df, l.radius), hn::Div(gradient, hn::Set(df, l.maxGradient))) : zero;
   const MF wide = hn::And(hn::Gt(gradient, zero), hn::Gt(half, zero));
   const VF atApex = hn::IfThenElseZero(hn::Eq(d, zero), apex);
   const VF inside = hn::IfThenZeroElse(hn::Gt(d, half), hn::Mul(apex, hn::Sub(hn::Set(df, 1.0f), hn::Div(d, half))));
@@ -42,7 +42,7 @@ template <typename T, bool Shade> void levoy(const KernelFrame& f, RayPacket& p)
     VF gx, gy, gz, nx, ny, nz;
     gradient(df, di, f.gradients, offset, c, gx, gy, gz);
     toWorld(df, f.shading.normalFromIndex, gx, gy, gz, nx, ny, nz);
-    const VF unit = levoyOpacity(df, l, v, hn::Sqrt(squaredLength(nx, ny, nz)));
+    const VF unit = levoyOpacity(df, l, v, lengthFrom(df, squaredLength(nx, ny, nz), nx, ny, nz));
     contributes = hn::And(near, hn::Gt(unit, hn::Zero(df)));
     if constexpr (std::is_floating_point_v<T>) contributes = hn::And(contributes, hn::Eq(v, v));
     if (hn::AllFalse(df, contributes)) return false;

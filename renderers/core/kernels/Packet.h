@@ -52,7 +52,7 @@ struct GradientLayout {
 struct TransferLanes { // a TransferTable as two planes: packed colour and opacity
   const std::uint32_t* rgb = nullptr; // r | g << 10 | b << 20, each 0..1023
   const float* a = nullptr;
-  float lo = 0, scale = 0, last = 0;
+  float lo = 0, scale = 0, last = 0, pre = 1; // TransferTable's lookupLo/Scale/Last/Pre
 };
 
 struct ShadingParams {

@@ -201,13 +201,24 @@ HWY_INLINE void toWorld(DF df, const float* m, VF gx, VF gy, VF gz, VF& nx, VF& 
 
 HWY_INLINE VF squaredLength(VF x, VF y, VF z) { return hn::Add(hn::Add(hn::Mul(x, x), hn::Mul(y, y)), hn::Mul(z, z)); }
 
+// |(x, y, z)| from its square `len2`, or (where the squares overflow float, as gradients of
+// values near 3e38 do) scaled by the largest component first: safeLength in Math.h, lane-wise.
+HWY_INLINE VF lengthFrom(DF df, VF len2, VF x, VF y, VF z) {
+  const MF over = hn::Not(hn::Le(len2, hn::Set(df, std::numeric_limits<float>::max()))); // Inf, NaN
+  if (HWY_LIKELY(hn::AllFalse(df, over))) return hn::Sqrt(len2);
+  const VF big = hn::Max(hn::Abs(x), hn::Max(hn::Abs(y), hn::Abs(z)));
+  const VF inv = hn::Div(hn::Set(df, 1.0f), big);
+  const VF scaled = hn::Mul(big, hn::Sqrt(squaredLength(hn::Mul(x, inv), hn::Mul(y, inv), hn::Mul(z, inv))));
+  return hn::IfThenElse(over, scaled, hn::Sqrt(len2));
+}
+
 // HeadlightShader::shade on every lane: two-sided Blinn-Phong with the light at the eye.
 HWY_INLINE void shade(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz, VF& r, VF& g, VF& b) {
   const VF len2 = squaredLength(nx, ny, nz);
   const VF ndote = hn::Add(hn::Add(hn::Mul(nx, hn::Set(df, s.toLight[0])), hn::Mul(ny, hn::Set(df, s.toLight[1]))),
                            hn::Mul(nz, hn::Set(df, s.toLight[2])));
   const VF one = hn::Set(df, 1.0f);
-  const VF ndotl = hn::Min(hn::Div(hn::Abs(ndote), hn::Sqrt(len2)), one);
+  const VF ndotl = hn::Min(hn::Div(hn::Abs(ndote), lengthFrom(df, len2, nx, ny, nz)), one);
   // The highlight's power, linear between table entries.
   const float size = static_cast<float>(s.highlightSize);
   const VF x = hn::Mul(ndotl, hn::Set(df, size));
@@ -228,7 +239,7 @@ HWY_INLINE void shade(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz,
 
 // TransferTable::lookup's entry index on every lane.
 HWY_INLINE VI transferIndex(DF df, DI di, const TransferLanes& t, VF v) {
-  VF x = hn::Mul(hn::Sub(v, hn::Set(df, t.lo)), hn::Set(df, t.scale));
+  VF x = hn::Mul(hn::Sub(hn::Mul(v, hn::Set(df, t.pre)), hn::Set(df, t.lo)), hn::Set(df, t.scale));
   x = hn::Min(hn::Max(x, hn::Zero(df)), hn::Set(df, t.last));
   return hn::ConvertTo(di, hn::Add(x, hn::Set(df, 0.5f)));
 }
