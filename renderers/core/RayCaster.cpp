@@ -417,6 +417,7 @@ void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, 
       Ray ray = bound_ ? st_->rays.at(x, y, limit) : Ray{};
       if (params_.jitter) ray.sampleOffset = pixelJitter(x + geometry_.originX, y + geometry_.originY);
       const Rgba c = castRay(ray);
+      checkPixel(c);
       if (stats && ray.hit()) {
         ++stats->rays;
         stats->samplesStepped += static_cast<std::uint64_t>((ray.tFar - ray.tNear) / params_.step) + 1;

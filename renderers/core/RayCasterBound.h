@@ -1,5 +1,7 @@
 #pragma once
 // Private to the ray caster's .cpp files: the bound volume behind a small interface.
+#include <cassert>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -51,6 +53,14 @@ struct RayCaster::Derived {
   int microDims[3] = {0, 0, 0};
   bool microBoundMax = true, microBoundValid = false;
 };
+
+// Debug builds (the asan preset among them) check every pixel the ray caster writes: no
+// rendered colour may be NaN, infinite or outside [0, 1], whatever the input (issue 12's hard
+// cases). Release builds compile this away.
+inline void checkPixel([[maybe_unused]] const Rgba& c) {
+  assert(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a) && c.a >= 0.0f &&
+         c.a <= 1.0f && "a rendered pixel is NaN, infinite or out of range");
+}
 
 // A fixed offset in [0, 1) per viewport pixel (an integer hash), so jittered images do not
 // depend on tiles, threads or packets and do not flicker between identical frames.

@@ -152,6 +152,7 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
         const int x = bx + l % pw, y = by + l / pw;
         if (x >= x1 || y >= y1) continue;
         const Rgba c = rays[l].hit() ? finishLane(rays[l], packet, l, stats) : Rgba{};
+        checkPixel(c);
         std::uint8_t* p = image + (static_cast<std::size_t>(y) * stride + x) * 4;
         p[0] = toByte(c.r);
         p[1] = toByte(c.g);
