@@ -21,6 +21,7 @@ add_library(voxlab_app STATIC
   Session.cpp
   SideComparison.cpp
   SideSettings.cpp
+  SliceGeometry.cpp
   SpeedBench.cpp
   SpeedReport.cpp
   TransferFunction.cpp
@@ -28,7 +29,9 @@ add_library(voxlab_app STATIC
   VolumeFormat.cpp
   VolumeInfo.cpp
   VolumeLoader.cpp
+  VoxelReadout.cpp
   VtkMessageCapture.cpp
+  WindowLevel.cpp
   ${PROJECT_SOURCE_DIR}/data/presets.qrc)
 set_target_properties(voxlab_app PROPERTIES AUTORCC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(voxlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
