@@ -3,7 +3,9 @@ add_library(voxlab_vtk STATIC
   MapperCatalog.cpp
   ComparisonScene.cpp
   ImageCapture.cpp
+  FrameJob.cpp
   RayCastMapper.cpp
+  RayCastMapperFrame.cpp
   Technique.cpp)
 target_include_directories(voxlab_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(voxlab_vtk PUBLIC voxlab_core ${VTK_LIBRARIES} PRIVATE voxlab_warnings)

@@ -41,6 +41,10 @@ ComparisonScene::ComparisonScene(vtkRenderWindow* window) : window_(window) {
 }
 
 ComparisonScene::~ComparisonScene() {
+  // No job may call back into a window that is going away.
+  for (Side s : {Side::Left, Side::Right}) {
+    if (auto* ours = RayCastMapper::SafeDownCast(mapper(s))) ours->SetAsyncFullFrames(false);
+  }
   for (auto& side : sides_) {
     side.renderer->RemoveAllObservers();
     if (window_->HasRenderer(side.renderer)) {
@@ -116,8 +120,10 @@ bool ComparisonScene::setMapper(Side which, const std::string& mapperId) {
     mapper->SetInputData(input_);
   }
   if (auto* old = side.volume->GetMapper()) {
+    if (auto* ours = RayCastMapper::SafeDownCast(old)) ours->SetAsyncFullFrames(false);
     old->ReleaseGraphicsResources(window_);
   }
+  applyAsync(mapper);
   side.volume->SetMapper(mapper);
   side.mapperId = mapperId;
   side.mapperLabel = entry->label;
@@ -145,6 +151,50 @@ vtkVolumeMapper* ComparisonScene::mapper(Side side) const {
 void ComparisonScene::setTechnique(Side which, const Technique& technique) {
   sides_[index(which)].technique = technique;
   applySide(which);
+}
+
+void ComparisonScene::applyAsync(vtkVolumeMapper* m) {
+  if (auto* ours = RayCastMapper::SafeDownCast(m)) ours->SetAsyncFullFrames(asyncFrames(), frameReady_);
+}
+
+void ComparisonScene::setAsyncFrames(std::function<void()> frameReady) {
+  frameReady_ = std::move(frameReady);
+  for (Side s : {Side::Left, Side::Right}) applyAsync(mapper(s));
+}
+
+bool ComparisonScene::rendersOffUiThread(Side side) const {
+  return asyncFrames() && RayCastMapper::SafeDownCast(mapper(side)) != nullptr;
+}
+
+double ComparisonScene::lastFrameMs(Side side) const {
+  const auto* ours = RayCastMapper::SafeDownCast(mapper(side));
+  return ours && ours->GetAsyncFullFrames() ? ours->GetLastRenderMs() : sides_[index(side)].lastFrameMs;
+}
+
+bool ComparisonScene::fullFramesPending() const {
+  for (Side s : {Side::Left, Side::Right}) {
+    if (s == Side::Right && layout_ == ViewLayout::Single) continue;
+    const auto* ours = RayCastMapper::SafeDownCast(mapper(s));
+    if (ours && ours->IsFullFramePending()) return true;
+  }
+  return false;
+}
+
+bool ComparisonScene::hasUnshownFullFrames() const {
+  for (Side s : {Side::Left, Side::Right}) {
+    if (s == Side::Right && layout_ == ViewLayout::Single) continue;
+    const auto* ours = RayCastMapper::SafeDownCast(mapper(s));
+    if (ours && ours->HasUnshownFullFrame()) return true;
+  }
+  return false;
+}
+
+bool ComparisonScene::waitForFullFrames(double seconds) {
+  bool all = true;
+  for (Side s : {Side::Left, Side::Right}) {
+    if (auto* ours = RayCastMapper::SafeDownCast(mapper(s))) all = ours->WaitForFullFrame(seconds) && all;
+  }
+  return all;
 }
 
 std::string ComparisonScene::frameStats(Side side) const {

@@ -3,6 +3,7 @@
 // vtkVolumeProperty; each side has its own mapper from the MapperCatalog. The same class drives
 // the Qt viewport and the headless renderer, so both show exactly the same scene.
 #include <array>
+#include <functional>
 #include <string>
 
 #include "vtk/Technique.h"
@@ -66,8 +67,27 @@ public:
   // The side's corner label: mapper, mode it renders and step ("VTK GPU ray cast · mip · step 0.5").
   std::string labelText(Side side) const;
 
-  // Wall time of the side's last render, including waiting for the GL pipeline to finish, in ms.
-  double lastFrameMs(Side side) const { return sides_[index(side)].lastFrameMs; }
+  // What the side's last shown frame cost, in ms: the wall time of its render, including
+  // waiting for the GL pipeline to finish; with async frames, our mapper's time to compute
+  // the frame it shows (on the worker for a full frame).
+  double lastFrameMs(Side side) const;
+  // Wall time the side's last render call took on the calling (UI) thread, in ms.
+  double lastRenderCallMs(Side side) const { return sides_[index(side)].lastFrameMs; }
+
+  // The window's mode (issue 11): our mapper computes still frames on a worker thread
+  // (RayCastMapper::SetAsyncFullFrames), for mappers made now and later; `frameReady` runs on
+  // that worker and must only ask for a re-render. Empty: every frame inside Render() (the
+  // default: the CLI, benches and offscreen renders).
+  void setAsyncFrames(std::function<void()> frameReady);
+  bool asyncFrames() const { return static_cast<bool>(frameReady_); }
+  // Whether the side computes its full frames off the calling thread (our mapper with async
+  // frames); VTK's mappers always render inside VTK's render call.
+  bool rendersOffUiThread(Side side) const;
+  // Our mapper on a shown side is computing a full frame / holds one not shown yet.
+  bool fullFramesPending() const;
+  bool hasUnshownFullFrames() const;
+  // Until no full frame is being computed on a shown side; false on timeout.
+  bool waitForFullFrames(double seconds);
 
 private:
   struct SideState;
@@ -75,6 +95,7 @@ private:
   void attachTimer(SideState& side);
   void applySide(Side side); // technique -> mapper, and the label that says what it does
   void updateViewports();
+  void applyAsync(vtkVolumeMapper* mapper);
 
   struct SideState {
     vtkSmartPointer<vtkRenderer> renderer;
@@ -92,6 +113,7 @@ private:
   vtkSmartPointer<vtkImageData> input_;
   vtkSmartPointer<vtkVolumeProperty> property_;
   ViewLayout layout_ = ViewLayout::SideBySide;
+  std::function<void()> frameReady_;
 };
 
 } // namespace voxlab

@@ -4,6 +4,14 @@
 // turns VTK state into one core::RenderParams per frame, runs core::RayCaster over image tiles
 // on all cores with vtkSMPTools, and shows the image with vtkRayCastImageDisplayHelper at the
 // depth of the volume's nearest point, so it composes with other props.
+//
+// In the window (SetAsyncFullFrames) a still frame is computed on a worker thread (FrameJob)
+// while the view shows the coarse frame of the same camera; everything else (the CLI, the
+// benches, offscreen renders) computes every frame inside Render(), so their timings mean what
+// they say.
+#include <atomic>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +19,7 @@
 #include <vtkVolumeMapper.h>
 
 #include "core/RayCaster.h"
+#include "vtk/FrameJob.h"
 #include "vtk/Technique.h"
 
 class vtkRayCastImageDisplayHelper;
@@ -40,7 +49,7 @@ public:
   // What the last frame did (samples stepped, skipped, interpolated, contributing; rays ended
   // early), summed over the threads, and the bytes our caster derived from the volume.
   const core::RenderStats& GetLastStats() const { return LastStats; }
-  std::size_t GetDerivedBytes() const { return Caster ? Caster->derivedBytes() : 0; }
+  std::size_t GetDerivedBytes() const { return DerivedBytes; }
   bool GetLastFrameInteractive() const { return LastInteractive; }
   // The ray probe for display pixel (x, y) of the last frame's renderer (VTK's convention:
   // origin bottom-left of the window): see core::RayCaster::probe. Empty before a frame, or
@@ -52,6 +61,27 @@ public:
   // The parameters the next frame would use, for tests and the CLI.
   core::RenderParams BuildParams(vtkVolume* vol, bool interactive) const;
 
+  // Full-quality frames off the UI thread (issue 11). When on, a still frame whose camera and
+  // parameters (its key) have no full image yet shows the coarse frame of that key at once and
+  // starts a FrameJob; `frameReady` runs on the worker when the job is done and must only ask
+  // for a re-render (never block on the UI thread); the next Render() with the same key shows
+  // the full frame. A new key (camera, size, parameters, volume) cancels the job: its image is
+  // never shown. Only with Technique::interactiveAdjust (the coarse frame is the placeholder);
+  // reference renders stay synchronous. Off by default.
+  void SetAsyncFullFrames(bool on, std::function<void()> frameReady = {});
+  bool GetAsyncFullFrames() const { return AsyncFullFrames; }
+  bool IsFullFramePending() const { return Job.running(); }   // a job is computing
+  bool HasUnshownFullFrame() const { return Job.hasResult(); } // done, for the next Render()
+  bool WaitForFullFrame(double seconds) { return Job.wait(seconds); }
+  void CancelFullFrame() { Job.cancel(); }
+  // The key of what Render() showed last and whether it was the full frame; FrameKey() is the
+  // key Render() would use for the renderer and volume now.
+  std::uint64_t GetShownFrameKey() const { return Shown.key; }
+  bool GetShownFrameFull() const { return Shown.full; }
+  std::uint64_t FrameKey(vtkRenderer* ren, vtkVolume* vol);
+  // Tests: runs on the worker before the first tile of every job.
+  void SetFrameJobHookForTesting(FrameJob::Hook hook) { Job.setHookForTesting(std::move(hook)); }
+
 protected:
   RayCastMapper();
   ~RayCastMapper() override;
@@ -59,9 +89,24 @@ protected:
 private:
   RayCastMapper(const RayCastMapper&) = delete;
   void operator=(const RayCastMapper&) = delete;
-  bool BindInput(); // false (with an error) for an input we cannot render
-  void ComputeDepthLimits(vtkRenderer* ren, const core::FrameGeometry& g, int x0, int y0, int iw,
-                          int ih, int factor);
+  // Where the frame lands: geometry for `factor` display pixels per rendered pixel and the
+  // rectangle the volume's box covers (RayCastMapperFrame.cpp). False when it is off screen.
+  struct FrameSetup {
+    core::FrameGeometry g;
+    int x0 = 0, y0 = 0, iw = 0, ih = 0, vw = 0, vh = 0, factor = 1;
+    float depth = -1.0f;
+  };
+  bool SetupFrame(vtkRenderer* ren, vtkVolume* vol, int factor, FrameSetup& out) const;
+  bool CheckInput(); // false (with an error) for an input we cannot render
+  bool BindInput();  // CheckInput, then the caster gets the volume (never while a job runs)
+  // Opaque geometry drawn before the volume ends the rays (from the Z-buffer): per rendered
+  // pixel, or empty when nothing opaque is in front.
+  std::vector<float> DepthLimits(vtkRenderer* ren, const FrameSetup& f) const;
+  // Computes a frame now, on this thread, into Shown.
+  void RenderNow(vtkRenderer* ren, vtkVolume* vol, bool interactive, std::uint64_t key);
+  void StartFullFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_t key);
+  void Adopt(FrameImage&& frame); // becomes the shown frame, with its stats and plan
+  void ShowFrame(vtkRenderer* ren, vtkVolume* vol);
 
   void ReadLights(vtkRenderer* ren); // LightScale from the renderer's first light
 
@@ -69,14 +114,18 @@ private:
   double LightScale[3] = {1, 1, 1}; // ambient, diffuse, specular multipliers of the light
   bool LastReferenceComplete = true;
   int LastRendererOrigin[2] = {0, 0};
-  int LastFactor = 1;
+  int PreparedFactor = 1; // of the frame the caster was last prepared for
   bool HaveFrame = false;
   std::unique_ptr<core::RayCaster> Caster;
   vtkRayCastImageDisplayHelper* Display = nullptr;
-  std::vector<unsigned char> Image;
+  FrameImage Shown;             // what Render() shows
   std::vector<float> Converted; // float copy of inputs of other scalar types
-  std::vector<float> DepthLimits; // per rendered pixel: where opaque geometry ends the ray
+  std::vector<float> ShownDepthLimits; // the synchronous frame's, while the caster uses them
   vtkMTimeType ConvertedTime = 0;
+  std::size_t DerivedBytes = 0;
+  bool AsyncFullFrames = false;
+  std::function<void()> FrameReady;
+  FrameJob Job; // declared last: destroyed (cancelled and joined) first
   std::string PlanDescription;
   double LastRenderMs = 0.0;
   core::RenderStats LastStats;

@@ -1,0 +1,204 @@
+// Our mapper's full frames off the render thread (issue 11): the frame the async path finally
+// shows equals the synchronous render of the same camera; a job that a camera change cancels
+// never shows its image, and neither does one that finished for the old camera; frames while
+// the camera moves stay synchronous and coarse. Needs an X server.
+#include <vtkSMPTools.h> // before anything that defines `emit` (TBB uses the word)
+
+#include "OffscreenRender.h"
+#include "TransferPreset.h"
+#include "VolumeLoader.h"
+#include "vtk/ComparisonScene.h"
+#include "vtk/RayCastMapper.h"
+
+#include <catch2/catch.hpp>
+
+#include <vtkCamera.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkVolume.h>
+#include <vtkVolumeCollection.h>
+#include <vtkVolumeProperty.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <memory>
+#include <thread>
+
+using namespace voxlab;
+
+namespace {
+constexpr double kJobTimeoutSeconds = 120.0;
+constexpr double kStillRate = 0.0001;    // VTK's still update rate: full quality
+constexpr double kInteractiveRate = 15.0; // VTK's interactor while the camera moves
+
+struct TestScene {
+  vtkNew<vtkRenderWindow> window;
+  std::unique_ptr<ComparisonScene> scene;
+  std::atomic<int> ready{0}; // frame-ready callbacks
+
+  TestScene(const LoadedVolume& volume, vtkVolumeProperty* property, bool async) {
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(160, 120);
+    window->SetDesiredUpdateRate(kStillRate);
+    scene = std::make_unique<ComparisonScene>(window);
+    scene->setMapper(Side::Left, "voxlab");
+    scene->setLayout(ViewLayout::Single);
+    scene->setShowLabels(false);
+    Technique t;
+    t.mode = core::RenderMode::Composite; // interactiveAdjust on: the coarse frame is the placeholder
+    scene->setTechnique(Side::Left, t);
+    scene->setProperty(property);
+    scene->setInput(volume.image);
+    placeCamera(*scene, volume, CameraMove{30.0, 20.0, 1.0});
+    if (async) scene->setAsyncFrames([this] { ++ready; });
+  }
+  RayCastMapper* ours() const { return RayCastMapper::SafeDownCast(scene->mapper(Side::Left)); }
+  vtkRenderer* renderer() const { return scene->renderer(Side::Left); }
+  vtkVolume* volume() const {
+    vtkVolumeCollection* volumes = renderer()->GetVolumes();
+    volumes->InitTraversal();
+    return volumes->GetNextVolume();
+  }
+  std::uint64_t currentKey() const { return ours()->FrameKey(renderer(), volume()); }
+  RgbImage shot() {
+    window->Render();
+    return captureWindow(window);
+  }
+  void orbit(double degrees) {
+    scene->camera()->Azimuth(degrees);
+    renderer()->ResetCameraClippingRange();
+  }
+};
+
+int maxChannelDifference(const RgbImage& a, const RgbImage& b) {
+  if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size()) return 256;
+  int worst = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) worst = std::max(worst, std::abs(a.pixels[i] - b.pixels[i]));
+  return worst;
+}
+
+// The synchronous render of `camera` in a scene of its own, with a property of its own (a
+// scene may write to its property, which would be a new key for the async scene).
+RgbImage syncShot(const LoadedVolume& volume, vtkVolumeProperty* property, vtkCamera* camera) {
+  TestScene sync(volume, property, false);
+  sync.scene->camera()->DeepCopy(camera);
+  sync.renderer()->ResetCameraClippingRange();
+  return sync.shot();
+}
+
+struct Fixture {
+  LoadResult loaded = loadVolume("generated:marschner-lobb:48");
+  vtkNew<vtkVolumeProperty> property, syncProperty;
+  Fixture() {
+    REQUIRE(loaded.ok);
+    applyPreset(*findPreset("grey-ramp"), 0.0, 1.0, property);
+    syncProperty->DeepCopy(property); // before any render: DeepCopy adds defaults to its source
+  }
+};
+} // namespace
+
+TEST_CASE("async full frames: the shown frame equals the synchronous render", "[render][gl][async]") {
+  Fixture f;
+  TestScene async(f.loaded.volume, f.property, true);
+  REQUIRE(async.ours()->GetAsyncFullFrames());
+  const RgbImage coarse = async.shot(); // the coarse frame at once, the full one on a worker
+  CHECK_FALSE(async.ours()->GetShownFrameFull());
+  CHECK(async.ours()->GetShownFrameKey() == async.currentKey());
+  REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+  CHECK(async.ready == 1);
+  CHECK(async.ours()->HasUnshownFullFrame());
+  const RgbImage full = async.shot();
+  CHECK(async.ours()->GetShownFrameFull());
+  CHECK_FALSE(async.ours()->HasUnshownFullFrame());
+  CHECK_FALSE(async.ours()->IsFullFramePending()); // shown: nothing more to compute
+
+  const RgbImage sync = syncShot(f.loaded.volume, f.syncProperty, async.scene->camera());
+  CHECK(maxChannelDifference(full, sync) <= 1);
+  CHECK(maxChannelDifference(coarse, sync) > 1); // the placeholder really is another image
+  // Rendering again with nothing changed shows the same full frame and starts nothing.
+  CHECK(maxChannelDifference(async.shot(), sync) <= 1);
+  CHECK_FALSE(async.ours()->IsFullFramePending());
+  CHECK(async.ready == 1);
+}
+
+TEST_CASE("async full frames: a camera change cancels the job and its image is never shown", "[render][gl][async]") {
+  Fixture f;
+  TestScene async(f.loaded.volume, f.property, true);
+  std::atomic<bool> release{false};
+  std::atomic<int> entered{0}, cancelled{0};
+  async.ours()->SetFrameJobHookForTesting([&](const std::atomic<bool>& cancel) {
+    ++entered;
+    while (!release && !cancel) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (cancel) ++cancelled;
+  });
+  async.shot(); // camera A: its job starts and waits in the hook
+  const std::uint64_t keyA = async.ours()->GetShownFrameKey();
+  for (int i = 0; i < 10000 && entered == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(entered == 1);
+  CHECK(async.ours()->IsFullFramePending());
+
+  async.orbit(40.0); // camera B, mid-job
+  const std::uint64_t keyB = async.currentKey();
+  REQUIRE(keyB != keyA);
+  async.shot();
+  CHECK(cancelled == 1);
+  CHECK(async.ours()->GetShownFrameKey() == keyB); // B's coarse frame, not A's anything
+  CHECK_FALSE(async.ours()->GetShownFrameFull());
+  release = true;
+  REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+  CHECK(entered == 2);
+  CHECK(async.ready == 1); // only B's job delivered a frame
+  const RgbImage shown = async.shot();
+  CHECK(async.ours()->GetShownFrameKey() == keyB);
+  CHECK(async.ours()->GetShownFrameFull());
+  CHECK(maxChannelDifference(shown, syncShot(f.loaded.volume, f.syncProperty, async.scene->camera())) <= 1);
+}
+
+TEST_CASE("async full frames: a job finished for an old camera is not shown", "[render][gl][async]") {
+  Fixture f;
+  TestScene async(f.loaded.volume, f.property, true);
+  async.shot();
+  REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+  REQUIRE(async.ours()->HasUnshownFullFrame()); // A's full frame, waiting for a render
+  async.orbit(-25.0);
+  const std::uint64_t keyB = async.currentKey();
+  async.shot();
+  CHECK(async.ours()->GetShownFrameKey() == keyB);
+  CHECK_FALSE(async.ours()->GetShownFrameFull());
+  REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+  const RgbImage shown = async.shot();
+  CHECK(async.ours()->GetShownFrameFull());
+  CHECK(maxChannelDifference(shown, syncShot(f.loaded.volume, f.syncProperty, async.scene->camera())) <= 1);
+}
+
+TEST_CASE("async full frames: frames while the camera moves are coarse and start no job", "[render][gl][async]") {
+  Fixture f;
+  TestScene async(f.loaded.volume, f.property, true);
+  async.window->SetDesiredUpdateRate(kInteractiveRate);
+  for (int step = 0; step < 3; ++step) {
+    async.orbit(5.0);
+    async.shot();
+    CHECK_FALSE(async.ours()->IsFullFramePending());
+    CHECK_FALSE(async.ours()->GetShownFrameFull());
+    CHECK(async.ours()->GetShownFrameKey() == async.currentKey());
+  }
+  // Release: the same camera at still quality keeps the coarse frame and computes the full one.
+  const std::uint64_t key = async.ours()->GetShownFrameKey();
+  async.window->SetDesiredUpdateRate(kStillRate);
+  async.shot();
+  CHECK(async.ours()->GetShownFrameKey() == key);
+  CHECK((async.ours()->IsFullFramePending() || async.ours()->HasUnshownFullFrame()));
+  REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+  async.shot();
+  CHECK(async.ours()->GetShownFrameFull());
+  CHECK(async.ours()->GetShownFrameKey() == key);
+  // A parameter change is a new key as well.
+  Technique t = async.scene->technique(Side::Left);
+  t.mode = core::RenderMode::Mip;
+  async.scene->setTechnique(Side::Left, t);
+  CHECK(async.currentKey() != key);
+}
