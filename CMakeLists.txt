@@ -44,6 +44,15 @@ add_subdirectory(ui)
 add_subdirectory(app/main)
 add_subdirectory(bench)
 
+# Mapper plugins (docs/plugins.md): the interface header is installed for third-party plugins,
+# and the example plugin builds with the project (and on its own: examples/mapper-plugin/).
+install(FILES renderers/plugin/MapperPlugin.h DESTINATION include/voxlab COMPONENT plugin-sdk)
+option(VOXLAB_BUILD_EXAMPLES "Build examples/ (the example mapper plugin)" ON)
+if(VOXLAB_BUILD_EXAMPLES)
+  set(VOXLAB_PLUGIN_INCLUDE_DIR ${PROJECT_SOURCE_DIR}/renderers/plugin)
+  add_subdirectory(examples/mapper-plugin)
+endif()
+
 if(VOXLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,5 +1,7 @@
 #include "AccuracyPlot.h"
 
+#include "vtk/MapperCatalog.h"
+
 #include <QColor>
 #include <QFont>
 #include <QImage>
@@ -8,13 +10,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace voxlab {
 namespace {
+// One colour per catalogue entry, in catalogue order (ours blue, VTK's GPU green, fixed-point
+// orange, then the rest of matplotlib's tab10); grey for a mapper the catalogue lacks.
 QColor colourOf(const std::string& mapper) {
-  if (mapper == "voxlab") return QColor(31, 119, 180);
-  if (mapper == "fixedpoint") return QColor(255, 127, 14);
-  if (mapper == "gpu") return QColor(44, 160, 44);
+  static const QColor palette[] = {{31, 119, 180}, {44, 160, 44}, {255, 127, 14}, {214, 39, 40}, {148, 103, 189},
+                                   {140, 86, 75}, {227, 119, 194}, {188, 189, 34}, {23, 190, 207}};
+  const auto& catalog = mapperCatalog();
+  for (std::size_t i = 0; i < catalog.size(); ++i) {
+    if (catalog[i].id == mapper) return palette[i % (sizeof palette / sizeof palette[0])];
+  }
   return QColor(127, 127, 127);
 }
 } // namespace
@@ -102,11 +111,17 @@ QImage drawAccuracyPlot(const std::vector<AccuracyPoint>& points, const std::str
   }
   // Legend.
   int ly = top + 10;
-  for (const char* m : {"voxlab", "fixedpoint", "gpu"}) {
+  std::vector<std::string> present; // the plotted mappers, in catalogue order
+  for (const MapperEntry& e : mapperCatalog()) {
+    if (std::any_of(points.begin(), points.end(), [&](const AccuracyPoint& a) { return a.mapper == e.id; })) {
+      present.push_back(e.id);
+    }
+  }
+  for (const std::string& m : present) {
     p.setPen(Qt::black);
     p.setBrush(colourOf(m));
     p.drawEllipse(QPointF(W - right - 110, ly + 6), 4.5, 4.5);
-    p.drawText(QRectF(W - right - 100, ly - 2, 100, 16), Qt::AlignLeft, m);
+    p.drawText(QRectF(W - right - 100, ly - 2, 100, 16), Qt::AlignLeft, QString::fromStdString(m));
     ly += 18;
   }
   p.end();

@@ -7,6 +7,7 @@
 #include "VolumeLoader.h"
 #include "core/AnalyticField.h"
 #include "core/ImageMetrics.h"
+#include "vtk/BuiltinMappers.h"
 #include "vtk/RayCastMapper.h"
 
 #include <QDateTime>
@@ -145,7 +146,7 @@ std::vector<Variant> variantsFor(const std::string& mode, bool quick) {
   std::vector<Variant> v;
   auto ours = [&](core::Interpolation interp, double step, const std::string& extra = {}) {
     Variant x;
-    x.mapper = "voxlab";
+    x.mapper = mapper_id::kVoxlab;
     x.interpolation = core::interpolationName(interp);
     x.stepVoxels = step;
     x.technique.mode = m;
@@ -203,9 +204,9 @@ std::vector<Variant> variantsFor(const std::string& mode, bool quick) {
     return x;
   };
   for (double s : steps) {
-    if (m != core::RenderMode::Isosurface) v.push_back(vtk("fixedpoint", s));
+    if (m != core::RenderMode::Isosurface) v.push_back(vtk(mapper_id::kFixedPoint, s));
   }
-  for (double s : quick ? std::vector<double>{1} : std::vector<double>{2, 1, 0.5}) v.push_back(vtk("gpu", s));
+  for (double s : quick ? std::vector<double>{1} : std::vector<double>{2, 1, 0.5}) v.push_back(vtk(mapper_id::kGpu, s));
   return v;
 }
 
@@ -339,18 +340,14 @@ std::vector<AccuracyPoint> studyScene(const LoadedVolume& vol, vtkVolumeProperty
     req.technique[0] = v.technique;
     req.technique[0].sampleDistance = v.stepVoxels * voxel;
     req.technique[0].interactiveAdjust = false;
-    req.technique[0].front.isoValue = iso;
-    if (v.mapper != "voxlab") {
-      // VTK's own isosurface (GPU mapper): the same value through the property.
-      if (m == core::RenderMode::Isosurface) property->GetIsoSurfaceValues()->SetValue(0, iso);
-    }
+    req.technique[0].front.isoValue = iso; // VTK's GPU isosurface gets it too (applyIsoValue)
     OffscreenResult r = renderOffscreen(vol, property, req);
     if (r.ok && v.coarsen > 1) r.image = enlarge(r.image, v.coarsen, o.width, o.height);
     return r;
   };
   // The reference: our mapper's reference mode at a quarter-voxel frame step.
   Variant ref;
-  ref.mapper = "voxlab";
+  ref.mapper = mapper_id::kVoxlab;
   ref.stepVoxels = 0.25;
   ref.technique.mode = m;
   ref.technique.reference = true;

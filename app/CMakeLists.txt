@@ -8,6 +8,7 @@ add_library(voxlab_app STATIC
   AsyncLoader.cpp
   Autosave.cpp
   Cli.cpp
+  CliMappers.cpp
   CliRender.cpp
   DicomSeries.cpp
   Document.cpp

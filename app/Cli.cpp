@@ -153,6 +153,8 @@ const std::vector<Subcommand>& subcommands() {
       {"info", "print a volume's dimensions, spacing, origin, type and range", infoUsage, runInfoCommand},
       {"render", "render one frame offscreen (the window's default pair, or chosen mappers) to PNG", renderUsage,
        runRenderCommand, true},
+      {"mappers", "list the mappers (built-in and plugins) and the plugins that were skipped", mappersUsage,
+       runMappersCommand},
       {"bench accuracy", "the error-against-time study of every mapper and knob (CSV, JSON, plots)", accuracyUsage,
        runAccuracyBench, true, true},
       {"bench speed", "ours against VTK's mappers on every scene x mode, interleaved, at equal step (Markdown, JSON)",

@@ -51,6 +51,10 @@ Dispatch dispatchCommand(const std::vector<std::string>& args, std::ostream& out
 // "--left: unknown mapper 'nope' (one of voxlab, gpu, fixedpoint, smart)" or
 // "--left-mode must be one of slicer, mip, minip, composite, iso, levoy; got 'x'".
 std::string checkMapper(const std::string& flag, const std::string& id);
+
+// `voxlab mappers` (CliMappers.cpp).
+std::string mappersUsage();
+int runMappersCommand(const std::vector<std::string>& args);
 std::string checkMode(const std::string& flag, const std::string& name, core::RenderMode* mode = nullptr);
 std::string checkPreset(const std::string& flag, const std::string& id);
 

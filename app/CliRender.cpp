@@ -65,6 +65,25 @@ std::string parseSessionArgs(const std::vector<std::string>& args, RenderArgs& o
 
 } // namespace
 
+namespace {
+std::string mapperModesText() {
+  std::string s;
+  for (const MapperEntry& e : mapperCatalog()) {
+    std::string modes;
+    for (core::RenderMode m : e.modes) modes += (modes.empty() ? "" : ", ") + std::string(core::modeName(m));
+    s += "  " + e.id + ": " + (modes.empty() ? "none, renders " + e.fallback : modes) + "\n";
+  }
+  return s;
+}
+
+// "composite", or what the mapper draws instead of a mode it lacks.
+std::string renderedMode(const std::string& id, core::RenderMode mode) {
+  const MapperEntry* e = findMapper(id);
+  if (!e || e->supports(mode)) return core::modeName(mode);
+  return e->fallback + ", it has no " + core::modeName(mode) + " mode";
+}
+} // namespace
+
 std::string renderUsage() {
   return "usage: voxlab render [OPTIONS] --out FILE.png\n"
          "  renders one frame offscreen; without --mapper the window's default pair side by side\n"
@@ -76,8 +95,9 @@ std::string renderUsage() {
          "  [--cut-plane NX,NY,NZ[,OFFSET]] [--back-mode MODE] [--print-plan] [--stats]\n"
          "usage: voxlab render --session FILE.json --out FILE.png [--size WxH]\n"
          "  renders a saved session (File > Save Session) as the window showed it\n"
-         "MODE: all modes for --mapper voxlab; VTK's mappers take mip, minip and composite (gpu also\n"
-         "iso). The cut plane passes through the volume centre, moved OFFSET world units along its\n"
+         "  [--setting KEY=VALUE]   a setting of --mapper's (voxlab mappers lists them)\n"
+         "MODE: what each mapper renders (others render its fallback):\n" + mapperModesText() +
+         "The cut plane passes through the volume centre, moved OFFSET world units along its\n"
          "normal; the normal's side keeps --mode. FILE may also be generated:FIELD[:N] with FIELD one\n"
          "of marschner-lobb, ramp, sphere.\n"
          "mappers: " + mapperIdList() + "\n";
@@ -121,7 +141,15 @@ std::string parseRenderArgs(const std::vector<std::string>& args, RenderArgs& ou
     } else if (f == "--shade") out.shade = 1;
     else if (f == "--no-shade") out.shade = 0;
     else if (f == "--no-interactive") { left.interactiveAdjust = false; out.interactiveGiven = true; }
-    else if (f == "--print-plan") out.printPlan = true;
+    else if (f == "--setting" && (v = a.value(f))) {
+      const std::size_t eq = v->find('=');
+      std::vector<double> number;
+      if (eq == std::string::npos || eq == 0 || !cli::parseNumbers(v->substr(eq + 1), number) || number.size() != 1) {
+        error = "--setting needs KEY=VALUE, got '" + *v + "'";
+      } else {
+        left.mapperSettings.emplace_back(v->substr(0, eq), number[0]);
+      }
+    } else if (f == "--print-plan") out.printPlan = true;
     else if (f == "--stats") out.printStats = true;
     else if (f == "--interpolation" && (v = a.value(f))) {
       if (*v != "nearest" && *v != "linear") error = "--interpolation must be nearest or linear, got '" + *v + "'";
@@ -136,6 +164,19 @@ std::string parseRenderArgs(const std::vector<std::string>& args, RenderArgs& ou
     if (!error.empty()) return error;
   }
   if (out.out.empty()) return "--out FILE.png is required";
+  if (const MapperEntry* e = left.mapperSettings.empty() ? nullptr : findMapper(req.leftMapper)) {
+    for (const auto& [key, value] : left.mapperSettings) {
+      const auto s = std::find_if(e->settings.begin(), e->settings.end(), [&](const MapperSetting& m) { return m.key == key; });
+      if (s == e->settings.end()) return "--setting: mapper '" + e->id + "' has no setting '" + key + "' (voxlab mappers lists them)";
+      if (!(value >= s->minValue && value <= s->maxValue)) {
+        char range[64];
+        std::snprintf(range, sizeof range, "%g and %g", s->minValue, s->maxValue);
+        return "--setting " + key + " must be within " + range;
+      }
+    }
+  } else if (!left.mapperSettings.empty()) {
+    return "--setting needs --mapper";
+  }
   if (req.leftMapper.empty()) {
     // The window's default pair, as it opens before anything is remembered.
     req.leftMapper = defaultMapper(0).id;
@@ -213,6 +254,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   }
   const core::RenderMode rightMode = right.mode;
   right = left; // the same technique on both sides unless --right-mode says otherwise
+  right.mapperSettings.clear(); // --setting is --mapper's
   if (rightModeGiven) right.mode = rightMode;
   OffscreenResult r = renderOffscreen(vol, property, req);
   if (!r.ok) return fail(r.error);
@@ -223,7 +265,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   const std::string* names[2] = {&req.leftMapper, &req.rightMapper};
   for (int s = 0; s < (req.rightMapper.empty() ? 1 : 2); ++s) {
     std::printf("mapper %s (%s): frame %.1f ms (median of %d after a first frame of %.1f ms) at %dx%d\n",
-                names[s]->c_str(), core::modeName(req.technique[s].mode), r.medianFrameMs[s],
+                names[s]->c_str(), renderedMode(*names[s], req.technique[s].mode).c_str(), r.medianFrameMs[s],
                 req.timedFrames, r.firstFrameMs[s], req.rightMapper.empty() ? req.width : req.width / 2,
                 req.height);
     if (a.printPlan) {

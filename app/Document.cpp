@@ -1,6 +1,7 @@
 #include "Document.h"
 
 #include "TransferPreset.h"
+#include "vtk/MapperCatalog.h"
 
 #include <vtkImageData.h>
 #include <vtkVolumeProperty.h>
@@ -9,7 +10,7 @@ namespace voxlab {
 
 Document::Document(QObject* parent) : QObject(parent) {
   session_.transfer = {TransferFunction(0.0, 1.0), TransferFunction(0.0, 1.0)};
-  session_.side(1).mapper = "fixedpoint"; // ours against VTK's CPU reference by default
+  session_.side(1).mapper = defaultMapper(1).id; // ours against VTK's CPU reference by default
   rebuild();
 }
 

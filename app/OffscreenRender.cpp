@@ -1,5 +1,6 @@
 #include "OffscreenRender.h"
 
+#include "vtk/MapperCatalog.h"
 #include "vtk/RayCastMapper.h"
 
 #include <vtkCamera.h>
@@ -42,11 +43,13 @@ OffscreenResult renderOffscreen(const LoadedVolume& volume, vtkVolumeProperty* p
   window->SetSize(request.width, request.height);
   ComparisonScene scene(window);
   const bool twoSides = !request.rightMapper.empty();
-  if (!scene.setMapper(Side::Left, request.leftMapper) ||
-      (twoSides && !scene.setMapper(Side::Right, request.rightMapper))) {
-    result.error = "unknown mapper '" + (twoSides ? request.leftMapper + "' or '" + request.rightMapper
-                                                  : request.leftMapper) + "'";
-    return result;
+  for (int s = 0; s < (twoSides ? 2 : 1); ++s) {
+    const std::string& id = s == 0 ? request.leftMapper : request.rightMapper;
+    if (!scene.setMapper(static_cast<Side>(s), id)) {
+      const MapperEntry* e = findMapper(id);
+      result.error = e ? "mapper '" + id + "' (" + e->origin + ") made no mapper" : "unknown mapper '" + id + "'";
+      return result;
+    }
   }
   scene.setTechnique(Side::Left, request.technique[0]);
   scene.setTechnique(Side::Right, request.technique[1]);

@@ -9,6 +9,7 @@
 #include "core/RenderStats.h"
 
 #include "VolumeLoader.h"
+#include "vtk/BuiltinMappers.h"
 #include "vtk/ComparisonScene.h"
 #include "vtk/ImageCapture.h"
 
@@ -25,7 +26,7 @@ struct CameraMove {
 };
 
 struct OffscreenRequest {
-  std::string leftMapper = "gpu";
+  std::string leftMapper = mapper_id::kGpu;
   std::string rightMapper; // empty: a single view
   int width = 800;
   int height = 600;

@@ -104,7 +104,7 @@ ReferenceResult renderReference(const LoadedVolume& volume, const ReferenceReque
   window->SetMultiSamples(0);
   window->SetSize(request.width, request.height);
   ComparisonScene scene(window);
-  scene.setMapper(Side::Left, "voxlab");
+  scene.setMapper(Side::Left, mapper_id::kVoxlab); // the reference is our mapper's
   scene.setLayout(ViewLayout::Single);
   scene.setShowLabels(false);
   Technique t = stillTechnique(request.side.technique);

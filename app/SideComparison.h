@@ -19,7 +19,7 @@ namespace voxlab {
 
 // How one side renders: its mapper id, technique and property (not owned).
 struct ComparedSide {
-  std::string mapper = "voxlab";
+  std::string mapper = mapper_id::kVoxlab;
   Technique technique;
   vtkVolumeProperty* property = nullptr;
 };

@@ -3,6 +3,7 @@
 // settings, the cutting plane, and the Levoy triangle helpers. No widget and no VTK object.
 #include <string>
 
+#include "vtk/BuiltinMappers.h"
 #include "vtk/Technique.h"
 
 namespace voxlab {
@@ -20,7 +21,7 @@ struct ShadingSettings {
 enum class TransferChoice { Front = 0, Back = 1 };
 
 struct SideSettings {
-  std::string mapper = "voxlab";
+  std::string mapper = mapper_id::kVoxlab; // defaultMapper(0)
   core::RenderMode mode = core::RenderMode::Composite;
   ShadingSettings shading;
   bool linearInterpolation = true;

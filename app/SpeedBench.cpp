@@ -5,6 +5,7 @@
 #include "SampleVolumes.h"
 #include "TransferPreset.h"
 #include "VolumeLoader.h"
+#include "vtk/BuiltinMappers.h"
 #include "vtk/RayCastMapper.h"
 #include "vtk/Technique.h"
 
@@ -115,13 +116,13 @@ Pair renderPair(const LoadedVolume& vol, const TransferPreset& preset, const Cas
   t.mode = mode;
   t.interactiveAdjust = drag;
   if (c.stepVoxels > 0) t.sampleDistance = c.stepVoxels * minSpacing(vol);
-  p.vtkMapper = "fixedpoint";
+  p.vtkMapper = mapper_id::kFixedPoint;
   p.vtkMode = c.mode == "mip" ? "mip" : (drag ? "composite, interactive" : "composite");
   if (mode == core::RenderMode::Isosurface) {
     const float iso = autoIsoValue(property, vol.info.range[0], vol.info.range[1]);
     t.front.isoValue = iso;
     vtkProperty->GetIsoSurfaceValues()->SetValue(0, iso);
-    p.vtkMapper = "gpu";
+    p.vtkMapper = mapper_id::kGpu;
     p.vtkMode = "iso " + std::to_string(static_cast<int>(std::lround(iso)));
   } else if (mode == core::RenderMode::Levoy) {
     // Opacity weighted by gradient magnitude: 0 on flat regions, full at a tenth of the value
@@ -134,10 +135,10 @@ Pair renderPair(const LoadedVolume& vol, const TransferPreset& preset, const Cas
   }
   // The fixed-point mapper computes its encoded normals and magnitudes for shading or gradient
   // opacity, never for MIP.
-  p.vtkGradients = p.vtkMapper == "fixedpoint" && mode != core::RenderMode::Mip &&
+  p.vtkGradients = p.vtkMapper == mapper_id::kFixedPoint && mode != core::RenderMode::Mip &&
                    (shade || mode == core::RenderMode::Levoy || !preset.gradientOpacity.empty());
   OffscreenRequest req;
-  req.leftMapper = "voxlab";
+  req.leftMapper = mapper_id::kVoxlab;
   req.rightMapper = p.vtkMapper;
   req.width = 2 * c.width;
   req.height = c.height;
@@ -180,7 +181,7 @@ SpeedRow rowFrom(const Scene& s, const std::string& mode, const Pair& p, const M
   }
   row.voxels = vol.info.voxelCount();
   if (row.voxels > 0) row.oursBytesPerVoxel = static_cast<double>(p.r.derivedBytes[0]) / static_cast<double>(row.voxels);
-  row.vtkBytesPerVoxel = p.vtkMapper == "fixedpoint" ? fixedPointBytesPerVoxel(vol.info.dims, p.vtkGradients) : -1;
+  row.vtkBytesPerVoxel = p.vtkMapper == mapper_id::kFixedPoint ? fixedPointBytesPerVoxel(vol.info.dims, p.vtkGradients) : -1;
   return row;
 }
 

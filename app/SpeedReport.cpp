@@ -1,5 +1,6 @@
 // The tables and the machine of `voxlab bench speed` (SpeedBench.h); the runner is SpeedBench.cpp.
 #include "SpeedBench.h"
+#include "vtk/BuiltinMappers.h"
 
 // VTK's SMP header (TBB) before Qt's: Qt's `emit` macro breaks TBB's profiling header.
 #include <vtkMultiThreader.h>
@@ -217,7 +218,7 @@ std::string speedJson(const SpeedReport& r) {
       o["error"] = q(row.error);
     } else {
       o["ours"] = timesJson(row.ours);
-      o["fixedpoint"] = timesJson(row.vtk);
+      o[mapper_id::kFixedPoint] = timesJson(row.vtk);
       o["fixedpoint_over_ours"] = row.ratio;
       o["ours_stats"] = statsJson(row.stats);
     }

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     property->SetShade(c.shade ? 1 : 0);
     OffscreenResult r[2];
     double cpuMs[2] = {0, 0};
-    const char* mappers[2] = {"voxlab", "fixedpoint"};
+    const char* mappers[2] = {mapper_id::kVoxlab, mapper_id::kFixedPoint};
     for (int m = 0; m < (c.vtkEquivalent ? 2 : 1); ++m) {
       OffscreenRequest req;
       req.leftMapper = mappers[m];

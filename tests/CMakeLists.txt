@@ -52,6 +52,33 @@ voxlab_test(voxlab_ui_tests
   LIBS voxlab_ui Qt6::Test LABELS "gl-ui")
 
 # The command line, end to end.
+# Mapper plugins (issue 11, item 8): broken plugins the loader must skip with a message, and the
+# example plugin (examples/mapper-plugin) end to end through `voxlab render`.
+if(TARGET voxlab_plugin_aip)
+  foreach(bad no_symbol wrong_version duplicate_id null_factory)
+    add_library(voxlab_bad_plugin_${bad} MODULE plugin/bad_${bad}.cpp)
+    target_include_directories(voxlab_bad_plugin_${bad} PRIVATE ${PROJECT_SOURCE_DIR}/renderers/plugin)
+    set_target_properties(voxlab_bad_plugin_${bad} PROPERTIES PREFIX "" OUTPUT_NAME bad_${bad} AUTOMOC OFF
+                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bad-plugins)
+  endforeach()
+  voxlab_test(voxlab_plugin_tests SOURCES plugin/test_mapper_plugins.cpp LIBS voxlab_vtk LABELS gl)
+  target_compile_definitions(voxlab_plugin_tests PRIVATE
+    VOXLAB_BINARY="$<TARGET_FILE:voxlab>" AIP_PLUGIN="$<TARGET_FILE:voxlab_plugin_aip>"
+    BAD_NO_SYMBOL="$<TARGET_FILE:voxlab_bad_plugin_no_symbol>"
+    BAD_WRONG_VERSION="$<TARGET_FILE:voxlab_bad_plugin_wrong_version>"
+    BAD_DUPLICATE_ID="$<TARGET_FILE:voxlab_bad_plugin_duplicate_id>"
+    BAD_NULL_FACTORY="$<TARGET_FILE:voxlab_bad_plugin_null_factory>")
+  add_dependencies(voxlab_plugin_tests voxlab voxlab_plugin_aip voxlab_bad_plugin_no_symbol
+                   voxlab_bad_plugin_wrong_version voxlab_bad_plugin_duplicate_id voxlab_bad_plugin_null_factory)
+  # The example on its own, against the header `cmake --install --component plugin-sdk` puts in a
+  # prefix (configure + one file: about 30 s here).
+  add_test(NAME examples.mapper_plugin.standalone
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plugin/standalone_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/output/standalone-plugin $<TARGET_FILE:voxlab>)
+  set_tests_properties(examples.mapper_plugin.standalone PROPERTIES
+    PASS_REGULAR_EXPRESSION "standalone example plugin: built, exports only its entry" TIMEOUT 300)
+endif()
+
 add_test(NAME cli.info.generated COMMAND voxlab info generated:sphere:16)
 set_tests_properties(cli.info.generated PROPERTIES PASS_REGULAR_EXPRESSION "dimensions:  16 x 16 x 16")
 add_test(NAME cli.info.missing_file COMMAND voxlab info /nonexistent/volume.mhd)

@@ -18,6 +18,7 @@ add_library(voxlab_ui STATIC
   MainWindowAutosave.cpp
   RayProbePanel.cpp
   RenderSettingsDock.cpp
+  PluginStatus.cpp
   ScreenshotDialog.cpp
   SessionEdit.cpp
   TransferFunctionDock.cpp

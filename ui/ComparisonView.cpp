@@ -172,14 +172,15 @@ void ComparisonView::setMode(Side side, core::RenderMode mode) {
 }
 
 void ComparisonView::updateModeHint(Side side) {
-  // A mode the side's mapper lacks renders composite (applyTechnique): say so instead of failing quietly.
+  // A mode the side's mapper lacks renders its fallback (the catalogue's): say so instead of failing quietly.
   const int i = static_cast<int>(side);
   const MapperEntry* mapper = findMapper(scene_->mapperId(side));
   const core::RenderMode m = scene_->technique(side).mode;
   const bool supported = !mapper || mapper->supports(m);
   mode_[i]->setToolTip(supported ? tr("Rendering mode")
-                                 : tr("%1 has no %2 mode: this side renders composite")
-                                       .arg(QString::fromStdString(mapper->label), QString::fromLatin1(core::modeName(m))));
+                                 : tr("%1 has no %2 mode: this side renders %3")
+                                       .arg(QString::fromStdString(mapper->label), QString::fromLatin1(core::modeName(m)),
+                                            QString::fromStdString(mapper->fallback)));
   mode_[i]->setStyleSheet(supported ? QString() : QString("color: #c08000"));
 }
 

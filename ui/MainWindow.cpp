@@ -12,6 +12,7 @@
 #include "VolumeFormat.h"
 #include "VtkViewport.h"
 #include "vtk/MapperCatalog.h"
+#include "PluginStatus.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -103,6 +104,7 @@ void MainWindow::buildStatusBar() {
 }
 
 void MainWindow::addRecent(const QString& source) {
+  if (QLabel* skipped = makePluginStatusLabel(this)) statusBar()->addPermanentWidget(skipped);
   if (source.startsWith("generated:")) {
     return;
   }

@@ -3,6 +3,7 @@
 #include "MainWindow.h"
 #include "Version.h"
 #include "VtkViewport.h"
+#include "vtk/MapperCatalog.h"
 
 #include <QApplication>
 #include <QGuiApplication>
@@ -99,6 +100,10 @@ int main(int argc, char** argv) {
   // Before any command: user presets live under these names (QStandardPaths::AppDataLocation).
   QCoreApplication::setOrganizationName("VoxLab");
   QCoreApplication::setApplicationName("VoxLab");
+  // Mapper plugins load with the catalogue; one that cannot is skipped and said here, once.
+  for (const voxlab::PluginProblem& p : voxlab::pluginProblems()) {
+    std::cerr << "voxlab: " << p.message() << "\n";
+  }
   const voxlab::Dispatch d = voxlab::dispatchCommand(args, std::cout, std::cerr);
   if (d.exitCode) {
     return *d.exitCode; // --help, --version or bad arguments, already answered

@@ -35,8 +35,8 @@ ComparisonScene::ComparisonScene(vtkRenderWindow* window) : window_(window) {
     attachTimer(side);
   }
   sides_[1].renderer->SetActiveCamera(sides_[0].renderer->GetActiveCamera());
-  setMapper(Side::Left, "voxlab"); // ours against VTK's CPU reference by default
-  setMapper(Side::Right, "fixedpoint");
+  setMapper(Side::Left, defaultMapper(0).id); // ours against VTK's CPU reference by default
+  setMapper(Side::Right, defaultMapper(1).id);
   updateViewports();
 }
 
@@ -116,6 +116,9 @@ bool ComparisonScene::setMapper(Side which, const std::string& mapperId) {
     return true;
   }
   vtkSmartPointer<vtkVolumeMapper> mapper = entry->create();
+  if (!mapper) {
+    return false; // a plugin's factory failed: the side keeps its mapper
+  }
   if (input_) {
     mapper->SetInputData(input_);
   }
@@ -135,7 +138,11 @@ void ComparisonScene::applySide(Side which) {
   SideState& side = sides_[index(which)];
   vtkVolumeMapper* m = mapper(which);
   if (!m) return;
-  applyTechnique(m, side.technique, input_);
+  if (const MapperEntry* entry = findMapper(side.mapperId)) {
+    entry->configure(m, side.technique, input_);
+    for (const auto& [key, value] : side.technique.mapperSettings) entry->setSetting(m, key, value);
+  }
+  applyIsoValue(side.volume->GetProperty(), side.technique, input_);
   side.label->SetInput(describeSide(side.mapperLabel, m, side.technique, input_).c_str());
 }
 

@@ -4,7 +4,10 @@
 
 #include <vtkFixedPointVolumeRayCastMapper.h>
 #include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkContourValues.h>
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkPointData.h>
 #include <vtkSmartVolumeMapper.h>
 #include <vtkVolumeMapper.h>
 
@@ -34,7 +37,7 @@ bool applyTechnique(vtkVolumeMapper* mapper, const Technique& t, vtkImageData* i
   case core::RenderMode::Composite: mapper->SetBlendModeToComposite(); break;
   case core::RenderMode::Isosurface:
     // Only the GPU mapper has an isosurface blend; it reads the value from the property's
-    // iso-surface values, which the caller sets.
+    // iso-surface values (applyIsoValue, which the scene calls).
     if (vtkGPUVolumeRayCastMapper::SafeDownCast(mapper)) {
       mapper->SetBlendModeToIsoSurface();
     } else {
@@ -65,6 +68,18 @@ bool applyTechnique(vtkVolumeMapper* mapper, const Technique& t, vtkImageData* i
     smart->SetInteractiveAdjustSampleDistances(t.interactiveAdjust ? 1 : 0);
   }
   return equivalent;
+}
+
+void applyIsoValue(vtkVolumeProperty* property, const Technique& t, vtkImageData* input) {
+  if (!property || t.mode != core::RenderMode::Isosurface) return;
+  double range[2] = {0, 1};
+  if (input && input->GetPointData()->GetScalars()) input->GetPointData()->GetScalars()->GetRange(range, 0);
+  const double iso = std::isnan(t.front.isoValue) ? autoIsoValue(property, range[0], range[1]) : t.front.isoValue;
+  vtkContourValues* values = property->GetIsoSurfaceValues();
+  if (values->GetNumberOfContours() != 1 || values->GetValue(0) != iso) {
+    values->SetNumberOfContours(1);
+    values->SetValue(0, iso);
+  }
 }
 
 namespace {

@@ -8,6 +8,8 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <vtkSmartPointer.h>
 #include <vtkVolumeProperty.h>
@@ -63,6 +65,9 @@ struct Technique {
   double referenceStepScale = 0.125;
   std::function<double(double, double, double)> referenceField; // exact field, index space
   std::function<bool(double)> referenceProgress;                 // fraction done; false cancels
+  // Settings of the side's mapper by key (MapperEntry::settings), e.g. a plugin's; a key the
+  // mapper lacks is ignored.
+  std::vector<std::pair<std::string, double>> mapperSettings;
 };
 
 // The step every mapper takes along a ray for this technique and input, in world units: the
@@ -75,6 +80,11 @@ double effectiveSampleDistance(const Technique& technique, vtkImageData* input);
 // effectiveSampleDistance(technique, input). Returns false when the mapper has no equivalent
 // for the mode (e.g. the slicer or Levoy on VTK's mappers) and renders composite.
 bool applyTechnique(vtkVolumeMapper* mapper, const Technique& technique, vtkImageData* input);
+
+// VTK's GPU isosurface reads its value from the property's iso-surface values; without one it
+// draws nothing (measured: a blank frame). For an iso technique this sets the technique's value,
+// or the one our mapper derives (autoIsoValue), so both sides cross the same surface.
+void applyIsoValue(vtkVolumeProperty* property, const Technique& technique, vtkImageData* input);
 
 // What a side of the view shows in its corner: the mapper, the mode it actually renders and its
 // step, e.g. "VTK fixed-point CPU · composite · step 0.479". `label` is the catalogue's name.

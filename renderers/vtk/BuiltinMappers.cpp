@@ -1,0 +1,71 @@
+#include "vtk/BuiltinMappers.h"
+
+#include <vtkFixedPointVolumeRayCastMapper.h>
+#include <vtkGPUVolumeRayCastMapper.h>
+#include <vtkSmartVolumeMapper.h>
+
+#include "vtk/RayCastMapper.h"
+#include "vtk/Technique.h"
+
+namespace voxlab {
+namespace {
+
+constexpr unsigned kProjections =
+    VOXLAB_MODE_BIT(VOXLAB_MODE_COMPOSITE) | VOXLAB_MODE_BIT(VOXLAB_MODE_MIP) | VOXLAB_MODE_BIT(VOXLAB_MODE_MINIP);
+constexpr unsigned kEveryMode = (1u << VOXLAB_MODE_COUNT) - 1;
+
+template <class Mapper> vtkVolumeMapper* create(const voxlab_technique_v1*) {
+  return Mapper::New(); // reference count 1, which the catalogue takes
+}
+
+// The built-ins get VoxLab's whole Technique (backProperty, reference options ...), not just
+// the C fields a plugin sees; applyTechnique is what the scene has always called.
+int configure(vtkVolumeMapper* mapper, const voxlab_technique_v1* c) {
+  if (c->host_technique) {
+    return applyTechnique(mapper, *static_cast<const Technique*>(c->host_technique), c->input) ? 1 : 0;
+  }
+  Technique t;
+  t.mode = static_cast<core::RenderMode>(c->mode);
+  t.sampleDistance = c->sample_distance;
+  return applyTechnique(mapper, t, c->input) ? 1 : 0;
+}
+
+voxlab_mapper_v1 describe(const char* id, const char* label, const char* description, unsigned modes, int cutPlane,
+                          vtkVolumeMapper* (*factory)(const voxlab_technique_v1*)) {
+  voxlab_mapper_v1 d{};
+  d.api_version = VOXLAB_MAPPER_PLUGIN_API_VERSION;
+  d.id = id;
+  d.label = label;
+  d.description = description;
+  d.modes = modes;
+  d.fallback = "composite"; // applyTechnique's answer to a mode without an equivalent
+  d.cut_plane = cutPlane;
+  d.create = factory;
+  d.configure = configure;
+  return d;
+}
+
+} // namespace
+
+const std::vector<const voxlab_mapper_v1*>& builtinMappers() {
+  // VTK 9.1's GPU mapper has an isosurface blend (ISOSURFACE_BLEND, at the property's
+  // iso-surface values); the fixed-point and smart mappers project only.
+  static const voxlab_mapper_v1 ours =
+      describe(mapper_id::kVoxlab, "VoxLab CPU ray caster",
+               "voxlab::RayCastMapper (our CPU ray caster: every course mode, planned per scene)", kEveryMode, 1,
+               create<RayCastMapper>);
+  static const voxlab_mapper_v1 gpu =
+      describe(mapper_id::kGpu, "VTK GPU ray cast", "vtkGPUVolumeRayCastMapper (OpenGL; llvmpipe without a GPU)",
+               kProjections | VOXLAB_MODE_BIT(VOXLAB_MODE_ISOSURFACE), 0, create<vtkGPUVolumeRayCastMapper>);
+  static const voxlab_mapper_v1 fixedPoint =
+      describe(mapper_id::kFixedPoint, "VTK fixed-point CPU",
+               "vtkFixedPointVolumeRayCastMapper (VTK's multi-threaded CPU reference)", kProjections, 0,
+               create<vtkFixedPointVolumeRayCastMapper>);
+  static const voxlab_mapper_v1 smart =
+      describe(mapper_id::kSmart, "VTK smart", "vtkSmartVolumeMapper (picks GPU or CPU by itself)", kProjections, 0,
+               create<vtkSmartVolumeMapper>);
+  static const std::vector<const voxlab_mapper_v1*> all = {&ours, &gpu, &fixedPoint, &smart};
+  return all;
+}
+
+} // namespace voxlab
