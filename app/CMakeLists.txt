@@ -20,6 +20,7 @@ add_library(voxlab_app STATIC
   RayProbe.cpp
   ReaderRun.cpp
   Session.cpp
+  SceneSnapshot.cpp
   SideComparison.cpp
   SideSettings.cpp
   SliceGeometry.cpp

@@ -2,6 +2,7 @@
 add_library(voxlab_ui STATIC
   ComparisonDock.cpp
   ComparisonDockControls.cpp
+  ComparisonDockRun.cpp
   ComparisonDockStudy.cpp
   ComparisonImageWidget.cpp
   ComparisonView.cpp

@@ -7,6 +7,7 @@
 #include "Document.h"
 #include "RayProbePanel.h"
 #include "SceneSetup.h"
+#include "SceneSnapshot.h"
 #include "VtkViewport.h"
 
 #include <QApplication>
@@ -26,7 +27,9 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include <vtkCamera.h>
 #include <vtkRenderer.h>
+#include <vtkVolumeProperty.h>
 
 #include <cmath>
 
@@ -76,7 +79,11 @@ void ComparisonDock::setTarget(Target target) { target_->setCurrentIndex(static_
 ComparisonDock::Target ComparisonDock::target() const { return static_cast<Target>(target_->currentIndex()); }
 
 void ComparisonDock::scheduleUpdate() {
-  if (!busy_ && isVisible() && auto_->isChecked()) debounce_->start();
+  if (busy_) {
+    changedWhileBusy_ = true; // the run works on the scene as it was when it started
+    return;
+  }
+  if (isVisible() && auto_->isChecked()) debounce_->start();
 }
 
 void ComparisonDock::fail(const QString& why) {
@@ -142,13 +149,24 @@ bool ComparisonDock::render(int frames) {
   }
   int w = 0, h = 0;
   if (!sideSize(w, h)) return false;
-  busy_ = true;
-  debounce_->stop();
+  // Both sides render offscreen on a worker, from copies of the scene: the window stays usable.
+  SceneSnapshot scene;
+  const SidesRequest request = detached(sidesRequest(w, h, frames), scene);
   if (frames > 0) timing_->setText(tr("Measuring %1 frames of each side…").arg(frames));
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  SidesResult r = renderSides(document_->volume(), sidesRequest(w, h, frames));
-  QApplication::restoreOverrideCursor();
-  busy_ = false;
+  ModalRun run(*this,
+               frames > 0 ? tr("Measuring %1 frames of each side offscreen (%2×%3)…").arg(frames).arg(w).arg(h)
+                          : tr("Rendering both sides offscreen (%1×%2)…").arg(w).arg(h),
+               "comparisonProgress", kShowProgressAfterMs, Qt::NonModal);
+  run.dialog().setRange(0, 0); // one offscreen render: no fraction to show
+  SidesResult r;
+  run.run([&] { r = renderSides(scene.volume, request); });
+  const bool cancelled = run.cancelled();
+  run.finish();
+  if (cancelled) {
+    status_->setText(tr("Cancelled; the previous comparison stays."));
+    if (frames > 0) showTiming();
+    return false;
+  }
   if (!r.ok) {
     fail(tr("Cannot render the sides: %1").arg(QString::fromStdString(r.error)));
     return false;
@@ -156,6 +174,17 @@ bool ComparisonDock::render(int frames) {
   sides_ = std::move(r);
   showTiming();
   return updateDifference();
+}
+
+SidesRequest ComparisonDock::detached(SidesRequest r, SceneSnapshot& keep) const {
+  keep = snapshotScene(document_->volume(), r.camera, r.sides[0].property, r.sides[1].property, r.sides[0].technique,
+                       r.sides[1].technique);
+  r.camera = keep.camera;
+  for (int i = 0; i < 2; ++i) {
+    r.sides[i].property = keep.property[i];
+    r.sides[i].technique = keep.technique[i];
+  }
+  return r;
 }
 
 void ComparisonDock::showTiming() {
@@ -226,7 +255,8 @@ bool ComparisonDock::renderReferenceNow() {
   if (!sideSize(w, h)) return false;
   const Side side = target() == Target::RightVsReference ? Side::Right : Side::Left;
   ReferenceRequest r;
-  const SidesRequest sides = sidesRequest(w, h, 0);
+  SceneSnapshot scene;
+  const SidesRequest sides = detached(sidesRequest(w, h, 0), scene);
   r.side = sides.sides[static_cast<int>(side)];
   r.camera = sides.camera;
   r.width = w;
@@ -237,11 +267,10 @@ bool ComparisonDock::renderReferenceNow() {
                    .arg(side == Side::Left ? tr("left") : tr("right")).arg(w).arg(h)
                    .arg(r.supersample * r.supersample),
                "referenceProgress");
-  r.progress = [&](double fraction) {
-    emit referenceProgress(fraction);
-    return run.report(fraction);
-  };
-  ReferenceResult result = voxlab::renderReference(document_->volume(), r);
+  run.onProgress([this](double fraction) { emit referenceProgress(fraction); });
+  r.progress = [&run](double fraction) { return run.report(fraction); }; // on the worker
+  ReferenceResult result;
+  run.run([&] { result = voxlab::renderReference(scene.volume, r); });
   run.finish();
   if (result.cancelled) {
     referenceStatus_->setText(hasReference() ? tr("Cancelled; the previous reference (%1) stays.").arg(referenceLabel_)
@@ -266,34 +295,6 @@ bool ComparisonDock::renderReferenceNow() {
     setTarget(side == Side::Left ? Target::LeftVsReference : Target::RightVsReference); // compares
   }
   return sides_.ok ? updateDifference() : compare();
-}
-
-ComparisonDock::ModalRun::ModalRun(ComparisonDock& dock, const QString& label, const char* objectName)
-    : dock_(dock), dialog_(std::make_unique<QProgressDialog>(label, tr("Cancel"), 0, 1000, &dock)) {
-  dialog_->setObjectName(objectName);
-  dialog_->setWindowModality(Qt::WindowModal);
-  dialog_->setMinimumDuration(0);
-  dialog_->setValue(0);
-  dock_.cancelRequested_ = false;
-  dock_.busy_ = true;
-  dock_.debounce_->stop();
-  dock_.view_->viewport()->setUpdatesEnabled(false);
-}
-
-ComparisonDock::ModalRun::~ModalRun() { finish(); }
-
-bool ComparisonDock::ModalRun::report(double fraction) {
-  dialog_->setValue(static_cast<int>(fraction * 1000));
-  QCoreApplication::processEvents();
-  return !dialog_->wasCanceled() && !dock_.cancelRequested_;
-}
-
-void ComparisonDock::ModalRun::finish() {
-  if (finished_) return;
-  finished_ = true;
-  dock_.view_->viewport()->setUpdatesEnabled(true);
-  dock_.busy_ = false;
-  dialog_->reset();
 }
 
 } // namespace voxlab

@@ -11,9 +11,15 @@
 #include <QImage>
 
 #include <array>
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <mutex>
 
 #include "AccuracyStudy.h"
+#include "SceneSnapshot.h"
 #include "SideComparison.h"
 
 class QCheckBox;
@@ -38,6 +44,7 @@ class ComparisonDock : public QDockWidget {
   Q_OBJECT
 public:
   static constexpr int kDebounceMs = 300; // after the view last rendered
+  static constexpr int kShowProgressAfterMs = 400; // a quick comparison shows no dialog
   enum class Target { LeftVsRight = 0, LeftVsReference = 1, RightVsReference = 2 };
 
   ComparisonDock(ComparisonView* view, Document* document, QWidget* parent = nullptr);
@@ -73,6 +80,8 @@ public:
   const RgbImage& referenceImage() const { return reference_; }
   const SidesResult& sides() const { return sides_; }
   const QString& lastError() const { return lastError_; }
+  // A comparison, measurement, reference or study is running (on its worker thread).
+  bool isBusy() const { return busy_; }
   ComparisonImageWidget* imageWidget() const { return image_; }
   RayProbePanel* probePanel() const { return probe_; }
 
@@ -89,6 +98,8 @@ private:
   void showAccuracyPlot();
   bool sideSize(int& width, int& height);
   SidesRequest sidesRequest(int width, int height, int frames) const;
+  // The request on copies of the scene (kept in `keep`) that a worker may read.
+  SidesRequest detached(SidesRequest request, SceneSnapshot& keep) const;
   bool render(int frames);
   bool updateDifference(); // from the last images, no rendering
   void showTiming();
@@ -135,25 +146,42 @@ private:
   QImage accuracyPlot_;
   QString accuracyLabel_;
   bool busy_ = false;
-  bool cancelRequested_ = false;
+  bool changedWhileBusy_ = false; // the view rendered during a run: compare again after it
+  std::atomic<bool> cancelRequested_{false};
 
-  // A long computation on the UI thread (the reference, the accuracy study) behind a modal
-  // progress dialog: auto-compare held, the view's repaints paused (its GL context must not
-  // interleave with the computation's), Cancel and cancel*() honoured. finish() (or the
-  // destructor) restores the dock.
+  // A long computation (both sides' renders, the reference, the accuracy study) on a worker
+  // thread while this (the UI) thread runs its event loop behind a progress dialog (issue 11):
+  // auto-compare held, Cancel and cancel*() honoured. The work reads only copies of the scene
+  // (SceneSnapshot) and renders in offscreen windows of its own, so the view goes on rendering
+  // meanwhile. finish() (or the destructor) restores the dock.
   class ModalRun {
   public:
-    ModalRun(ComparisonDock& dock, const QString& label, const char* objectName);
+    ModalRun(ComparisonDock& dock, const QString& label, const char* objectName, int showAfterMs = 0,
+             Qt::WindowModality modality = Qt::WindowModal);
     ~ModalRun();
     ModalRun(const ModalRun&) = delete;
     ModalRun& operator=(const ModalRun&) = delete;
-    bool report(double fraction); // shows progress, runs events; false once cancelled
+    // Runs `work` on a worker thread; returns once it has returned, events running meanwhile.
+    void run(const std::function<void()>& work);
+    // From the work, on any thread: the fraction done (and a new label); waits until the UI
+    // thread has shown it (its signals may cancel the run), then false once cancelled.
+    bool report(double fraction, const QString& label = {});
+    void onProgress(std::function<void(double)> f) { onProgress_ = std::move(f); } // on the UI thread
+    bool cancelled() const { return cancelled_; }
     QProgressDialog& dialog() { return *dialog_; }
     void finish();
 
   private:
+    void deliver(double fraction, const QString& label, std::uint64_t ticket);
+
     ComparisonDock& dock_;
     std::unique_ptr<QProgressDialog> dialog_;
+    std::function<void(double)> onProgress_;
+    std::atomic<bool> cancelled_{false};
+    std::mutex mutex_;
+    std::condition_variable shown_;
+    std::uint64_t posted_ = 0, acknowledged_ = 0;
+    bool abandoned_ = false; // the UI thread waits no more: report() returns at once
     bool finished_ = false;
   };
 };

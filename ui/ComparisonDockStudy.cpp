@@ -8,6 +8,7 @@
 #include "AccuracyPlot.h"
 #include "ComparisonView.h"
 #include "Document.h"
+#include "SceneSnapshot.h"
 #include "VtkViewport.h"
 
 #include <QApplication>
@@ -78,14 +79,16 @@ bool ComparisonDock::runAccuracyStudy() {
                    .arg(QString::fromStdString(mode)).arg(kStudySize)
                    .arg(o.quick ? tr("quick") : tr("all")),
                "accuracyProgress");
-  const StudyProgress report = [&](double fraction, const std::string& what) {
-    run.dialog().setLabelText(tr("Accuracy study of this scene: %1…").arg(QString::fromStdString(what)));
-    emit accuracyProgress(fraction);
-    return run.report(fraction);
+  run.onProgress([this](double fraction) { emit accuracyProgress(fraction); });
+  const StudyProgress report = [&run](double fraction, const std::string& what) { // on the worker
+    return run.report(fraction, tr("Accuracy study of this scene: %1…").arg(QString::fromStdString(what)));
   };
+  // The study renders in offscreen windows of its own on a worker, from copies of the scene.
+  const SceneSnapshot snap = snapshotScene(document_->volume(), scene.camera(), scene.property(Side::Left), nullptr,
+                                           left, Technique{});
   std::string error;
-  std::vector<AccuracyPoint> points = studyScene(document_->volume(), scene.property(Side::Left), scene.camera(), mode,
-                                                 o, report, nullptr, error);
+  std::vector<AccuracyPoint> points;
+  run.run([&] { points = studyScene(snap.volume, snap.property[0], snap.camera, mode, o, report, nullptr, error); });
   run.finish();
   if (error == "cancelled") {
     accuracyStatus_->setText(accuracyPlot_.isNull() ? tr("Cancelled; no study yet.")

@@ -7,6 +7,8 @@
 #include "vtk/MapperCatalog.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QImage>
 #include <QLabel>
@@ -42,6 +44,11 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
   viewport_ = new VtkViewport(this);
   viewport_->setObjectName("viewport");
   scene_ = std::make_unique<ComparisonScene>(viewport_->renderWindow());
+  // Our mapper computes still frames on a worker; a finished one asks for a paint (queued to
+  // this thread: the callback runs on the worker). The scene cancels its jobs before it goes,
+  // and it goes before the viewport.
+  VtkViewport* vp = viewport_;
+  scene_->setAsyncFrames([vp] { QMetaObject::invokeMethod(vp, &VtkViewport::requestRender, Qt::QueuedConnection); });
 
   auto* header = new QHBoxLayout;
   header->setContentsMargins(4, 2, 4, 2);
@@ -111,6 +118,7 @@ void ComparisonView::applyDocument() {
       mode_[i]->setCurrentIndex(mode_[i]->findData(static_cast<int>(s.mode)));
     }
     updateModeHint(side);
+    updateThreadHint(side);
     if (newMapper) {
       time_[i]->setText(tr("—"));
       emit mapperChanged(side, QString::fromStdString(s.mapper));
@@ -182,6 +190,18 @@ void ComparisonView::updateModeHint(Side side) {
                                        .arg(QString::fromStdString(mapper->label), QString::fromLatin1(core::modeName(m)),
                                             QString::fromStdString(mapper->fallback)));
   mode_[i]->setStyleSheet(supported ? QString() : QString("color: #c08000"));
+}
+
+void ComparisonView::updateThreadHint(Side side) {
+  // Where the UI waits: VTK's mappers draw inside VTK's render call, on this thread.
+  const int i = static_cast<int>(side);
+  const QString hint = scene_->rendersOffUiThread(side)
+                           ? tr("Renders full-quality frames off the UI thread: the window stays responsive, and "
+                                "the coarse frame shows until the full one is ready.")
+                           : tr("Renders on the UI thread, inside VTK's render call: the window does not respond "
+                                "until each of its frames is done.");
+  time_[i]->setToolTip(hint);
+  combo_[i]->setToolTip((side == Side::Left ? tr("The left view's mapper") : tr("The right view's mapper")) + "\n" + hint);
 }
 
 void ComparisonView::setMapper(Side side, const std::string& id) {
@@ -316,8 +336,26 @@ void ComparisonView::resizeEvent(QResizeEvent* event) {
   placeEmptyHints();
 }
 
+bool ComparisonView::waitForFullFrames(int timeoutMs) {
+  QElapsedTimer clock;
+  clock.start();
+  while (scene_->fullFramesPending()) {
+    if (clock.elapsed() > timeoutMs) return false;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+    scene_->waitForFullFrames(0.01);
+  }
+  return true;
+}
+
 QImage ComparisonView::grab(ScreenshotScope scope) {
   QImage full = viewport_->grabFramebuffer();
+  // A screenshot shows the full frame, not the coarse one our mapper shows while it computes.
+  constexpr int kFullFrameTimeoutMs = 600000;
+  if (scene_->fullFramesPending() || scene_->hasUnshownFullFrames()) {
+    waitForFullFrames(kFullFrameTimeoutMs);
+    viewport_->requestRender();
+    full = viewport_->grabFramebuffer();
+  }
   if (scope == ScreenshotScope::WholeView || scene_->layout() == ViewLayout::Single) {
     return full;
   }

@@ -41,8 +41,11 @@ public:
   // Interactive (coarser) quality while a dock control is dragged, full quality after.
   void setInteracting(bool interacting);
 
-  // What the window shows now, in device pixels; a side is cropped from the whole view.
+  // What the window shows now, in device pixels; a side is cropped from the whole view. Waits
+  // (running events) for our mapper's full frames, so a screenshot is never the coarse frame.
   QImage grab(ScreenshotScope scope);
+  // Runs events until no full frame is computing on a shown side; false after timeoutMs.
+  bool waitForFullFrames(int timeoutMs);
   // The note over a side whose MinIP came out empty (hidden otherwise), for the tests.
   QLabel* emptyHint(Side side) const { return emptyHint_[static_cast<int>(side)]; }
 
@@ -60,6 +63,7 @@ private:
   QComboBox* makeMapperCombo(Side side);
   QComboBox* makeModeCombo(Side side);
   void updateModeHint(Side side);
+  void updateThreadHint(Side side); // tooltips: does this side render on the UI thread?
   void updateEmptyHints(); // after a frame: a MinIP side that shows nothing says why
   void placeEmptyHints();
 

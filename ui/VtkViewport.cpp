@@ -1,5 +1,6 @@
 #include "VtkViewport.h"
 
+#include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
@@ -131,7 +132,10 @@ void VtkViewport::paintGL() {
   const bool rendered = renderPending_;
   if (renderPending_) {
     renderPending_ = false;
+    QElapsedTimer clock;
+    clock.start();
     window_->Render();
+    lastRenderMs_ = clock.nsecsElapsed() / 1e6;
   }
   QOpenGLContext* ctx = context();
   ctx->makeCurrent(ctx->surface());

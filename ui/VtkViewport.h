@@ -24,6 +24,8 @@ public:
 
   // Asks for a VTK render at the next paint (coalesces several requests into one frame).
   void requestRender();
+  // How long the last paint's VTK render call held this (the UI) thread, in ms.
+  double lastRenderMs() const { return lastRenderMs_; }
   // Request the OpenGL 3.2 core format VTK needs; call before the QApplication exists.
   static void setDefaultSurfaceFormat();
 
@@ -51,6 +53,7 @@ private:
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   bool renderPending_ = true;
   bool initialized_ = false;
+  double lastRenderMs_ = 0.0;
 };
 
 } // namespace voxlab
