@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Seed corpora for the libFuzzer harnesses in fuzz/, one folder per harness under CORPUS (default
 # build/fuzz/corpus): what our own writers make (voxlab_fuzz_seeds: sessions, the built-in
-# presets, .fld volumes) and small hand-written valid headers of the other formats. Nothing is
+# presets, .fld volumes, folder trees of vtk-dicom's DICOM files) and small hand-written valid headers of the other formats. Nothing is
 # copied from elsewhere. Needs the fuzz build (cmake --preset fuzz && cmake --build --preset fuzz).
 #   scripts/make-fuzz-corpus.sh [CORPUS]
 set -euo pipefail
@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 out=${1:-build/fuzz/corpus}
 seeds=build/fuzz/bin/voxlab_fuzz_seeds
 [ -x "$seeds" ] || { echo "make-fuzz-corpus: $seeds missing: cmake --build --preset fuzz" >&2; exit 2; }
-mkdir -p "$out"/{fld_header,tar_gz,plist,metaimage_header,nrrd_header,nifti_header,vti_header,legacy_vtk_header,session,preset}
+mkdir -p "$out"/{fld_header,tar_gz,plist,metaimage_header,nrrd_header,nifti_header,nifti_gz_header,vti_header,legacy_vtk_header,inv3_reader,dicom_scan,session,preset}
 ASAN_OPTIONS=detect_leaks=0 "$seeds" "$out"
 
 # 24 bytes of samples (4 x 3 x 2 uchar) for the raw formats.
@@ -46,6 +46,36 @@ raw > "$tmp/proj/matrix.dat"
 tar -C "$tmp" --owner=0 --group=0 --mtime=@0 -cf - proj | gzip -n > "$out/tar_gz/project.inv3"
 tar -C "$tmp/proj" --owner=0 --group=0 --mtime=@0 -cf - main.plist | gzip -n > "$out/tar_gz/one.inv3"
 
+# A real InVesalius project: main.plist with the matrix dict Inv3Reader needs (shape z, y, x of
+# 2 x 3 x 4 uint8, the 24 bytes of matrix.dat) and a mask member it lists but skips.
+inv3plist='<?xml version="1.0" encoding="UTF-8"?>
+<plist version="1.0">
+<dict>
+  <key>name</key><string>seed</string>
+  <key>modality</key><string>CT</string>
+  <key>window_level</key><real>40.0</real>
+  <key>window_width</key><real>400.0</real>
+  <key>spacing</key><array><real>0.5</real><real>0.5</real><real>1.25</real></array>
+  <key>matrix</key><dict>
+    <key>dtype</key><string>uint8</string>
+    <key>filename</key><string>matrix.dat</string>
+    <key>shape</key><array><integer>2</integer><integer>3</integer><integer>4</integer></array>
+  </dict>
+  <key>surfaces</key><dict><key>0</key><string>surface_0.plist</string></dict>
+</dict>
+</plist>'
+mkdir -p "$tmp/inv3"
+printf '%s\n' "$inv3plist" > "$tmp/inv3/main.plist"
+raw > "$tmp/inv3/matrix.dat"
+printf 'mask' > "$tmp/inv3/mask_0.dat"
+tar -C "$tmp" --owner=0 --group=0 --mtime=@0 -cf "$tmp/inv3.tar" inv3
+gzip -n -c "$tmp/inv3.tar" > "$out/tar_gz/inv3.inv3"
+# inv3_reader and nifti_gz_header read one selector byte first (fuzz/FuzzGzip.h): 1 gzips the
+# rest in the harness, 0 writes it as it is (here: already gzipped).
+{ printf '\001'; cat "$tmp/inv3.tar"; } > "$out/inv3_reader/tar"
+{ printf '\000'; cat "$out/tar_gz/inv3.inv3"; } > "$out/inv3_reader/inv3"
+{ printf '\000'; cat "$out/tar_gz/project.inv3"; } > "$out/inv3_reader/no-matrix"
+
 # MetaImage: local data, and a header naming a data file.
 { printf 'ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementSpacing = 1 1 2\nOffset = 0 0 0\n'
   printf 'ElementType = MET_UCHAR\nElementDataFile = LOCAL\n'; raw; } > "$out/metaimage_header/local.mhd"
@@ -68,6 +98,11 @@ perl -e 'my $h = pack("l<", 348) . ("\0" x 36) . pack("s<8", 3, 2, 2, 2, 1, 1, 1
   . ("\0" x 14) . pack("s<s<", 16, 32) . pack("s<", 0) . pack("f<8", 1, 1, 1, 1, 1, 1, 1, 1)
   . pack("f<", 352); $h .= "\0" x (344 - length($h)); print $h, "n+1\0", "\0" x 4, "\0" x 32;' \
   > "$out/nifti_header/float.nii"
+
+for f in byte float; do
+  { printf '\001'; cat "$out/nifti_header/$f.nii"; } > "$out/nifti_gz_header/$f"
+  { printf '\000'; gzip -n -c "$out/nifti_header/$f.nii"; } > "$out/nifti_gz_header/$f.gz"
+done
 
 # VTI: ASCII data, and appended raw data.
 cat > "$out/vti_header/ascii.vti" <<'VTI'

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <new>
+#include <numeric>
 #include <sys/stat.h>
 
 #include <zlib.h>
@@ -15,6 +16,8 @@ namespace {
 constexpr std::size_t kBlock = 512;
 // Large enough that progress callbacks and gzread overhead stay negligible.
 constexpr std::size_t kChunk = 1 << 20;
+constexpr std::uint64_t kMinGzBuffer = 8 * 1024;
+constexpr std::uint64_t kMaxGzBuffer = 256 * 1024;
 // Deflate cannot expand a stream by more than about 1032:1; anything claiming more is a lie.
 constexpr std::uint64_t kMaxDeflateRatio = 1032;
 // Metadata members (GNU long names, pax headers) are a few hundred bytes.
@@ -58,8 +61,9 @@ bool parseNumber(const unsigned char* p, std::size_t n, std::uint64_t& out) {
 bool checksumOk(const unsigned char* h) {
   std::uint64_t stored = 0;
   if (!parseNumber(h + 148, 8, stored)) return false;
-  std::uint64_t sum = 0;
-  for (std::size_t i = 0; i < kBlock; ++i) sum += (i >= 148 && i < 156) ? ' ' : h[i];
+  // The checksum field itself counts as eight spaces (summed in runs: no per-byte branch).
+  const std::uint64_t sum = std::accumulate(h, h + 148, std::uint64_t{0}) + 8u * ' ' +
+                            std::accumulate(h + 156, h + kBlock, std::uint64_t{0});
   return sum == stored;
 }
 
@@ -116,7 +120,10 @@ bool TarGzArchive::read(const std::string& path, const std::function<bool(const 
     error_ = "cannot open " + path + ": " + std::strerror(errno);
     return false;
   }
-  gzbuffer(gz.f, 256 * 1024);
+  // zlib keeps an input buffer of this size and an output buffer twice as large; a small archive
+  // (most fuzzed inputs, a test's project) needs no more than its own size of either.
+  gzbuffer(gz.f, static_cast<unsigned>(std::clamp<std::uint64_t>(
+                     static_cast<std::uint64_t>(st.st_size), kMinGzBuffer, kMaxGzBuffer)));
   // gzread passes non-gzip files through unchanged, so this must be rejected explicitly.
   if (gzdirect(gz.f)) {
     error_ = "not a gzip-compressed file";
@@ -155,7 +162,9 @@ bool TarGzArchive::read(const std::string& path, const std::function<bool(const 
   // A kept body grows as its bytes actually arrive, so a header that lies about the size costs
   // no more memory than the data that is really there.
   auto body = [&](std::uint64_t size, std::vector<char>* keep) -> bool {
-    if (!keep) scratch.resize(kChunk);
+    // Skipped bytes go through a scratch buffer no larger than the biggest body skipped so far.
+    if (!keep && scratch.size() < std::min<std::uint64_t>(size, kChunk))
+      scratch.resize(static_cast<std::size_t>(std::min<std::uint64_t>(size, kChunk)));
     std::uint64_t done = 0;
     while (done < size) {
       const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(size - done, kChunk));
