@@ -162,36 +162,9 @@ bool TransferFunction::moveOpacity(int i, OpacityPoint p) {
 bool TransferFunction::removeColor(int i) { return removeKeepingOne(color_, i); }
 bool TransferFunction::removeOpacity(int i) { return removeKeepingOne(opacity_, i); }
 
-namespace {
-// VTK 9.1's AddPoint / AddRGBPoint sort all nodes after every insertion (measured here: 30 000
-// points took 16 s, a million would never finish). vtkPiecewiseFunction::FillFromDataPointer
-// adds all nodes and sorts once; the points are already sorted and unique.
-void fillOpacity(vtkPiecewiseFunction* f, const std::vector<OpacityPoint>& points) {
-  std::vector<double> flat;
-  flat.reserve(points.size() * 2);
-  for (const auto& a : points) flat.insert(flat.end(), {a.x, a.a});
-  f->RemoveAllPoints();
-  if (!points.empty()) f->FillFromDataPointer(static_cast<int>(points.size()), flat.data());
-}
-} // namespace
-
 void TransferFunction::toVtk(vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity) const {
-  color->RemoveAllPoints();
-  if (color_.size() <= kMaxVtkColorNodes) {
-    for (const auto& c : color_) color->AddRGBPoint(c.x, c.r, c.g, c.b);
-  } else {
-    // vtkColorTransferFunction has no one-pass fill for arbitrary positions, only for an evenly
-    // spaced table: the function is sampled at kMaxVtkColorNodes positions in one pass.
-    std::vector<double> table;
-    table.reserve(3 * kMaxVtkColorNodes);
-    const double x0 = color_.front().x, x1 = color_.back().x;
-    for (std::size_t i = 0; i < kMaxVtkColorNodes; ++i) {
-      const ColorPoint c = colorAt(x0 + (x1 - x0) * static_cast<double>(i) / (kMaxVtkColorNodes - 1));
-      table.insert(table.end(), {c.r, c.g, c.b});
-    }
-    color->BuildFunctionFromTable(x0, x1, static_cast<int>(kMaxVtkColorNodes), table.data());
-  }
-  fillOpacity(opacity, opacity_);
+  fillVtkColor(color, color_); // one pass (TransferPreset.h says how)
+  fillVtkOpacity(opacity, opacity_);
 }
 
 void TransferFunction::applyTo(vtkVolumeProperty* property) const {
@@ -204,7 +177,7 @@ void TransferFunction::applyTo(vtkVolumeProperty* property) const {
     property->DisableGradientOpacityOn();
   } else {
     auto gradient = vtkSmartPointer<vtkPiecewiseFunction>::New();
-    fillOpacity(gradient, gradient_);
+    fillVtkOpacity(gradient, gradient_);
     property->SetGradientOpacity(gradient);
     property->DisableGradientOpacityOff();
   }
@@ -225,13 +198,6 @@ QJsonObject TransferFunction::toJson() const { return presetToJson(toPreset("tra
 
 bool TransferFunction::fromJson(const QJsonObject& json, double lo, double hi, TransferFunction& out,
                                 QString& error) {
-  for (const char* key : {"color", "opacity", "gradientOpacity"}) {
-    const qsizetype n = json.value(key).toArray().size();
-    if (n > static_cast<qsizetype>(kMaxPoints)) {
-      error = QString("\"%1\" holds %2 points (at most %3)").arg(key).arg(n).arg(kMaxPoints);
-      return false;
-    }
-  }
   QJsonObject named = json;
   if (!named.contains("id")) named["id"] = "transfer";
   if (!named.contains("name")) named["name"] = "transfer function";

@@ -18,10 +18,10 @@ namespace voxlab {
 class TransferFunction {
 public:
   // The most points a function read from JSON may hold (per list); more is refused.
-  static constexpr std::size_t kMaxPoints = 100000;
-  // Above this many colour points VTK gets the function sampled at this many even positions
-  // (VTK has no one-pass fill for arbitrary ones); opacities always go over exactly.
-  static constexpr std::size_t kMaxVtkColorNodes = 4096;
+  static constexpr std::size_t kMaxPoints = kMaxPresetPoints;
+  // Above kExactVtkColorNodes colour points VTK gets the function sampled at this many even
+  // positions (VTK has no one-pass fill for arbitrary ones); opacities always go over exactly.
+  static constexpr std::size_t kMaxVtkColorNodes = kVtkColorTableNodes;
 
   TransferFunction() = default;
   TransferFunction(double lo, double hi); // a grey ramp over [lo, hi]

@@ -35,8 +35,14 @@ bool readPoints(const QJsonObject& o, const char* key, int width, bool required,
     error = QString("\"%1\" must be a non-empty array").arg(key);
     return false;
   }
+  const QJsonArray points = v.toArray();
+  if (points.size() > static_cast<qsizetype>(kMaxPresetPoints)) {
+    error = QString("\"%1\" holds %2 points (at most %3)").arg(key).arg(points.size()).arg(kMaxPresetPoints);
+    return false;
+  }
+  out.reserve(static_cast<std::size_t>(points.size()));
   double previous = -1e300;
-  for (const QJsonValue& p : v.toArray()) {
+  for (const QJsonValue& p : points) {
     const QJsonArray a = p.toArray();
     if (a.size() != width) {
       error = QString("each point of \"%1\" needs %2 numbers").arg(key).arg(width);
@@ -270,29 +276,83 @@ const TransferPreset& defaultPresetFor(const std::string& modality, double minVa
   return p ? *p : builtinPresets().front();
 }
 
+namespace {
+// Sorted by x, one point per x (the last of equal ones, as AddPoint replaces): what VTK's
+// functions hold. Points from presets and the editor are sorted already (checked in O(n)).
+template <typename P> void sortUnique(std::vector<P>& points) {
+  auto byX = [](const P& a, const P& b) { return a.x < b.x; };
+  if (!std::is_sorted(points.begin(), points.end(), byX)) std::stable_sort(points.begin(), points.end(), byX);
+  std::vector<P> unique;
+  unique.reserve(points.size());
+  for (const P& p : points) {
+    if (!unique.empty() && unique.back().x == p.x) unique.back() = p;
+    else unique.push_back(p);
+  }
+  points.swap(unique);
+}
+
+// The piecewise-linear colour between sorted points at x (constant beyond the ends), as VTK
+// evaluates an RGB function; `hint` walks forward with increasing x, so a sweep is linear.
+ColorPoint colorBetween(const std::vector<ColorPoint>& points, double x, std::size_t& hint) {
+  while (hint + 1 < points.size() && points[hint + 1].x <= x) ++hint;
+  const ColorPoint& a = points[hint];
+  if (x <= a.x || hint + 1 == points.size()) return {x, a.r, a.g, a.b};
+  const ColorPoint& b = points[hint + 1];
+  const double t = (x - a.x) / (b.x - a.x);
+  return {x, a.r + t * (b.r - a.r), a.g + t * (b.g - a.g), a.b + t * (b.b - a.b)};
+}
+} // namespace
+
+void fillVtkOpacity(vtkPiecewiseFunction* f, std::vector<OpacityPoint> points) {
+  sortUnique(points);
+  std::vector<double> flat;
+  flat.reserve(points.size() * 2);
+  for (const auto& a : points) flat.insert(flat.end(), {a.x, a.a});
+  f->RemoveAllPoints();
+  if (!points.empty()) f->FillFromDataPointer(static_cast<int>(points.size()), flat.data());
+}
+
+void fillVtkColor(vtkColorTransferFunction* f, std::vector<ColorPoint> points) {
+  sortUnique(points);
+  f->RemoveAllPoints();
+  if (points.size() <= kExactVtkColorNodes) {
+    for (const auto& c : points) f->AddRGBPoint(c.x, c.r, c.g, c.b);
+    return;
+  }
+  std::vector<double> table;
+  table.reserve(3 * kVtkColorTableNodes);
+  const double x0 = points.front().x, x1 = points.back().x;
+  // Sampled where BuildFunctionFromTable puts its nodes (x0 + i * step, VTK's own arithmetic).
+  const double step = (x1 - x0) / static_cast<double>(kVtkColorTableNodes - 1);
+  std::size_t hint = 0;
+  for (std::size_t i = 0; i < kVtkColorTableNodes; ++i) {
+    const ColorPoint c = colorBetween(points, x0 + step * static_cast<double>(i), hint);
+    table.insert(table.end(), {c.r, c.g, c.b});
+  }
+  f->BuildFunctionFromTable(x0, x1, static_cast<int>(kVtkColorTableNodes), table.data());
+}
+
 void applyPreset(const TransferPreset& preset, double minValue, double maxValue,
                  vtkVolumeProperty* property) {
   const double span = maxValue > minValue ? maxValue - minValue : 1.0;
   auto at = [&](double x) {
     return preset.range == PresetRange::Relative ? minValue + x * span : x;
   };
+  std::vector<ColorPoint> colorPoints = preset.color;
+  for (auto& c : colorPoints) c.x = at(c.x);
+  std::vector<OpacityPoint> opacityPoints = preset.opacity;
+  for (auto& a : opacityPoints) a.x = at(a.x);
   auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
-  for (const auto& c : preset.color) {
-    color->AddRGBPoint(at(c.x), c.r, c.g, c.b);
-  }
+  fillVtkColor(color, std::move(colorPoints));
   auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
-  for (const auto& a : preset.opacity) {
-    opacity->AddPoint(at(a.x), a.a);
-  }
+  fillVtkOpacity(opacity, std::move(opacityPoints));
   property->SetColor(color);
   property->SetScalarOpacity(opacity);
   if (preset.gradientOpacity.empty()) {
     property->DisableGradientOpacityOn();
   } else {
     auto gradient = vtkSmartPointer<vtkPiecewiseFunction>::New();
-    for (const auto& a : preset.gradientOpacity) {
-      gradient->AddPoint(a.x, a.a); // gradient magnitudes are never range-relative
-    }
+    fillVtkOpacity(gradient, preset.gradientOpacity); // gradient magnitudes are never range-relative
     property->SetGradientOpacity(gradient);
     property->DisableGradientOpacityOff();
   }

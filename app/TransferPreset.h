@@ -11,6 +11,8 @@
 
 #include "core/RenderParams.h"
 
+class vtkColorTransferFunction;
+class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 
 namespace voxlab {
@@ -44,6 +46,10 @@ struct TransferPreset {
   std::optional<bool> interactive; // coarser frames while the camera moves
 };
 
+// The most points one list of a preset (colour, opacity, gradient opacity) may hold; a preset,
+// user preset file or session holding more is refused before any point is built.
+constexpr std::size_t kMaxPresetPoints = 100000;
+
 // Parses one preset; returns false with a reason (naming the bad member) in `error`.
 bool parsePreset(const QByteArray& json, TransferPreset& preset, QString& error);
 
@@ -67,6 +73,18 @@ std::optional<TransferPreset> lookupPreset(const std::string& id);
 // The preset a freshly loaded volume gets: by modality, then by value range (CT-like data has
 // air near -1000), else the course's grey ramp.
 const TransferPreset& defaultPresetFor(const std::string& modality, double minValue);
+
+// Filling VTK's functions in one pass. VTK 9.1's AddPoint / AddRGBPoint sort every node after
+// each insertion, so n points cost n sorts (30 000 took 16 s, a million never ends). Points are
+// taken sorted by x (sorted here when they are not; of equal x the last wins, as with AddPoint).
+// Opacity: all points exactly, through FillFromDataPointer (one sort). Colour: VTK has no
+// one-pass fill for arbitrary positions, so up to kExactVtkColorNodes points go in exactly
+// (measured here: 11 ms for 1024, 350 ms for 4096), more are sampled at kVtkColorTableNodes even
+// positions in one pass (BuildFunctionFromTable).
+constexpr std::size_t kExactVtkColorNodes = 1024;
+constexpr std::size_t kVtkColorTableNodes = 4096;
+void fillVtkOpacity(vtkPiecewiseFunction* f, std::vector<OpacityPoint> points);
+void fillVtkColor(vtkColorTransferFunction* f, std::vector<ColorPoint> points);
 
 // Writes the preset into the property (colour, scalar opacity, gradient opacity, shading,
 // interpolation). Relative points are mapped onto [minValue, maxValue].

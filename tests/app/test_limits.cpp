@@ -3,6 +3,7 @@
 #include "MemoryBudget.h"
 #include "Session.h"
 #include "TransferFunction.h"
+#include "TransferPreset.h"
 #include "io/CheckedSize.h"
 
 #include <catch2/catch.hpp>
@@ -13,6 +14,7 @@
 #include <vtkColorTransferFunction.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkVolumeProperty.h>
 
 using namespace voxlab;
 using Catch::Matchers::Contains;
@@ -175,4 +177,120 @@ TEST_CASE("transfer functions with many points are built in one pass or refused"
   CHECK_FALSE(TransferFunction::fromJson(json, 0, 100, tf, error));
   CHECK_THAT(error.toStdString(), Contains("\"color\" holds 1000000 points (at most 100000)"));
   CHECK(tf == before);
+}
+
+TEST_CASE("a preset with the most points allowed applies in one pass; one more is refused",
+          "[app][limits][transfer][preset]") {
+  // A relative preset (positions 0..1 of the volume's range) at the limit in all three lists:
+  // colour r = f, g = 1 - f, opacity a = f, gradient opacity over magnitudes 0..100.
+  const int n = static_cast<int>(kMaxPresetPoints);
+  QJsonArray gradient;
+  for (int i = 0; i < n; ++i) gradient.append(QJsonArray{100.0 * i / (n - 1), 0.5});
+  QJsonObject json{{"id", "many"}, {"name", "many points"}, {"range", "relative"}};
+  QJsonArray color, opacity;
+  for (int i = 0; i < n; ++i) {
+    const double f = static_cast<double>(i) / (n - 1);
+    color.append(QJsonArray{f, f, 1 - f, 0.5});
+    opacity.append(QJsonArray{f, f});
+  }
+  json["color"] = color;
+  json["opacity"] = opacity;
+  json["gradientOpacity"] = gradient;
+  const QByteArray bytes = QJsonDocument(json).toJson(QJsonDocument::Compact);
+  TransferPreset preset;
+  QString error;
+  REQUIRE(parsePreset(bytes, preset, error));
+  REQUIRE(preset.opacity.size() == kMaxPresetPoints);
+
+  vtkNew<vtkVolumeProperty> property;
+  applyPreset(preset, -1000.0, 3000.0, property); // before: 3 x 100 000 sorted insertions
+  vtkPiecewiseFunction* a = property->GetScalarOpacity();
+  vtkColorTransferFunction* c = property->GetRGBTransferFunction();
+  vtkPiecewiseFunction* g = property->GetGradientOpacity();
+  CHECK(a->GetSize() == n); // every opacity point, exactly
+  CHECK(g->GetSize() == n);
+  CHECK(c->GetSize() == static_cast<int>(kVtkColorTableNodes)); // colour sampled evenly
+  double node[4];
+  a->GetNodeValue(n / 2, node);
+  CHECK(node[0] == -1000.0 + 4000.0 * (n / 2) / (n - 1)); // relative positions over the range
+  CHECK(node[1] == static_cast<double>(n / 2) / (n - 1));
+  CHECK_THAT(a->GetValue(0.0), Catch::Matchers::WithinAbs(0.25, 1e-9));  // 1000 / 4000
+  CHECK_THAT(a->GetValue(2000.0), Catch::Matchers::WithinAbs(0.75, 1e-9));
+  CHECK_THAT(g->GetValue(37.0), Catch::Matchers::WithinAbs(0.5, 1e-12));
+  CHECK(property->GetDisableGradientOpacity() == 0);
+  double rgb[3];
+  c->GetColor(-1000.0, rgb);
+  CHECK_THAT(rgb[0], Catch::Matchers::WithinAbs(0.0, 1e-9));
+  CHECK_THAT(rgb[1], Catch::Matchers::WithinAbs(1.0, 1e-9));
+  c->GetColor(1000.0, rgb); // halfway: the ramp is linear, so sampling it loses nothing
+  CHECK_THAT(rgb[0], Catch::Matchers::WithinAbs(0.5, 1e-6));
+  CHECK_THAT(rgb[1], Catch::Matchers::WithinAbs(0.5, 1e-6));
+  CHECK_THAT(rgb[2], Catch::Matchers::WithinAbs(0.5, 1e-9));
+  c->GetColor(3000.0, rgb);
+  CHECK_THAT(rgb[0], Catch::Matchers::WithinAbs(1.0, 1e-9));
+
+  // One point more in any list: refused with the list's name and the count, before any point
+  // is built; the preset passed in is left as it was.
+  for (const char* key : {"color", "opacity", "gradientOpacity"}) {
+    INFO(key);
+    QJsonObject over = json;
+    QJsonArray list = over.value(key).toArray();
+    list.append(QJsonArray(list.last().toArray()));
+    over[key] = list;
+    TransferPreset untouched = preset;
+    CHECK_FALSE(parsePreset(QJsonDocument(over).toJson(QJsonDocument::Compact), untouched, error));
+    CHECK_THAT(error.toStdString(), Contains(std::string("\"") + key + "\" holds 100001 points (at most 100000)"));
+    CHECK(untouched.opacity.size() == kMaxPresetPoints);
+  }
+}
+
+TEST_CASE("VTK's functions are filled sorted, one node per position, exactly up to the colour limit",
+          "[app][limits][transfer]") {
+  // Points made in code may come unsorted or twice at one position: VTK gets them sorted, the
+  // last of equal positions kept (what AddPoint did).
+  vtkNew<vtkPiecewiseFunction> a;
+  fillVtkOpacity(a, {{30, 0.3}, {10, 0.1}, {20, 0.2}, {10, 0.15}});
+  REQUIRE(a->GetSize() == 3);
+  double node[4];
+  a->GetNodeValue(0, node);
+  CHECK(node[0] == 10.0);
+  CHECK(node[1] == 0.15);
+  a->GetNodeValue(2, node);
+  CHECK(node[0] == 30.0);
+  CHECK_THAT(a->GetValue(15.0), Catch::Matchers::WithinAbs(0.175, 1e-12));
+
+  // Up to kExactVtkColorNodes colour points every node is VTK's exactly (not sampled).
+  std::vector<ColorPoint> points;
+  for (std::size_t i = 0; i < kExactVtkColorNodes; ++i) {
+    const double x = static_cast<double>(i * i); // uneven spacing: a table would not hit it
+    points.push_back({x, (i % 7) / 6.0, (i % 3) / 2.0, 0.25});
+  }
+  vtkNew<vtkColorTransferFunction> c;
+  fillVtkColor(c, points);
+  REQUIRE(c->GetSize() == static_cast<int>(kExactVtkColorNodes));
+  double cn[6];
+  for (std::size_t i : {std::size_t{0}, std::size_t{1}, std::size_t{500}, kExactVtkColorNodes - 1}) {
+    c->GetNodeValue(static_cast<int>(i), cn);
+    CHECK(cn[0] == points[i].x);
+    CHECK(cn[1] == points[i].r);
+    CHECK(cn[2] == points[i].g);
+  }
+  // One more and it is sampled at kVtkColorTableNodes even positions over the same span, each
+  // node on the piecewise-linear function of the points.
+  points.push_back({points.back().x + 10.0, 1.0, 1.0, 1.0});
+  fillVtkColor(c, points);
+  REQUIRE(c->GetSize() == static_cast<int>(kVtkColorTableNodes));
+  c->GetNodeValue(0, cn);
+  CHECK(cn[0] == points.front().x);
+  c->GetNodeValue(static_cast<int>(kVtkColorTableNodes) - 1, cn);
+  CHECK_THAT(cn[0], Catch::Matchers::WithinRel(points.back().x, 1e-12));
+  CHECK(cn[1] == 1.0);
+  for (std::size_t k : {std::size_t{1}, std::size_t{977}, std::size_t{3000}}) {
+    c->GetNodeValue(static_cast<int>(k), cn);
+    std::size_t j = 0; // the segment [points[j], points[j + 1]] holding the node
+    while (j + 2 < points.size() && points[j + 1].x <= cn[0]) ++j;
+    const double t = (cn[0] - points[j].x) / (points[j + 1].x - points[j].x);
+    INFO("node " << k << " at " << cn[0]);
+    CHECK_THAT(cn[1], Catch::Matchers::WithinAbs(points[j].r + t * (points[j + 1].r - points[j].r), 1e-9));
+  }
 }
