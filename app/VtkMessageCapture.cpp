@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <mutex>
 
+#include <vtkLogger.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkSmartPointer.h>
@@ -13,7 +15,18 @@ namespace {
 
 thread_local VtkMessageCapture* active = nullptr;
 
-// Installed once; forwards to the window it replaced unless this thread is capturing.
+// VTK 9.1 reports an error or warning twice: vtkLogger prints it to stderr first (the
+// "(0.012s) [main thread] vtkXMLParser.cxx:379 ERR|" lines), then the output window gets it.
+// Replacing the window alone therefore captured a load's messages but still echoed them. So the
+// logger's own stderr output is turned off and a logger callback prints instead, for every
+// thread except one that is capturing: what another thread logs still reaches stderr as before.
+void printUnlessCapturing(void*, const vtkLogger::Message& m) {
+  if (active) return; // this thread's capture has it through the output window
+  std::fprintf(stderr, "%s%s%s%s\n", m.preamble, m.indentation, m.prefix, m.message);
+}
+
+// Installed once; errors and warnings are this thread's capture's, or already printed by the
+// logger callback above. Plain text and debug output go to the window it replaced.
 class CaptureOutputWindow : public vtkOutputWindow {
 public:
   static CaptureOutputWindow* New();
@@ -26,15 +39,15 @@ public:
   }
   void DisplayErrorText(const char* t) override {
     if (active) active->add(t ? t : "", true);
-    else if (previous) previous->DisplayErrorText(t);
+    else if (!vtkLogger::IsEnabled() && previous) previous->DisplayErrorText(t); // no logger echo
   }
   void DisplayWarningText(const char* t) override {
     if (active) active->add(t ? t : "", false);
-    else if (previous) previous->DisplayWarningText(t);
+    else if (!vtkLogger::IsEnabled() && previous) previous->DisplayWarningText(t); // no logger echo
   }
   void DisplayGenericWarningText(const char* t) override {
     if (active) active->add(t ? t : "", false);
-    else if (previous) previous->DisplayGenericWarningText(t);
+    else if (!vtkLogger::IsEnabled() && previous) previous->DisplayGenericWarningText(t); // no logger echo
   }
 
 protected:
@@ -48,6 +61,9 @@ void installOnce() {
     vtkNew<CaptureOutputWindow> window;
     window->previous = vtkOutputWindow::GetInstance();
     vtkOutputWindow::SetInstance(window);
+    // INFO: the level the logger printed at before (its default), errors and warnings included.
+    vtkLogger::AddCallback("voxlab-stderr", printUnlessCapturing, nullptr, vtkLogger::VERBOSITY_INFO);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   });
 }
 

@@ -3,6 +3,8 @@
 // to stderr and the damaged volume would load anyway. While a VtkMessageCapture lives, what VTK
 // prints from this thread is collected instead (other threads, e.g. the UI rendering, keep the
 // previous window), so the loader can turn errors and truncation warnings into a refusal.
+// Nothing captured reaches stderr: vtkLogger's own echo of each message is routed through a
+// callback that skips the capturing thread (VtkMessageCapture.cpp says why).
 #include <string>
 
 namespace voxlab {

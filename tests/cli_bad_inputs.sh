@@ -20,6 +20,18 @@ check() { # FILE REASON
   *) echo "FAIL $1: '$out' lacks the file or '$2'"; fail=1 ;;
   esac
 }
+quiet() { # FILE REASON: as check, and stderr holds our message alone, none of VTK's echo
+  err=$("$voxlab" info "$dir/$1" 2>&1 >/dev/null)
+  rc=$?
+  case "$rc:$err" in
+  2:*"cannot open '$dir/$1': "*"$2"*) ;;
+  *) echo "FAIL $1: exit $rc, stderr '$err' lacks the file or '$2'"; fail=1; return ;;
+  esac
+  case "$err" in
+  *vtkXMLParser*|*"ERROR:"*|*"ERR|"*|*"Warning:"*|*".cxx"*) echo "FAIL $1: VTK's own output on stderr: $err"; fail=1 ;;
+  *) echo "ok   $1: exit 2, stderr holds only our message" ;;
+  esac
+}
 printf 'NDims = 3\nDimSize = -64 -64 1\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n' >"$dir/neg.mhd"
 check neg.mhd "DimSize -64 is not a positive size"
 printf 'NDims = 65536\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n' >"$dir/ndims.mhd"
@@ -35,4 +47,19 @@ check pipe.nii "not a regular file (a FIFO)"
 check pipe.fld "not a regular file (a FIFO)"
 ln -s /dev/zero "$dir/zero.nrrd"
 check zero.nrrd "not a regular file (a character device)"
+# Passes our header check, fails in VTK's XML parser (a helper of the reader, which VTK 9.1's
+# logger echoed to stderr before VtkMessageCapture routed it): only our message may show.
+cat >"$dir/mismatched.vti" <<'VTI'
+<?xml version="1.0"?>
+<VTKFile type="ImageData" version="0.1" byte_order="LittleEndian">
+  <ImageData WholeExtent="0 1 0 1 0 1" Origin="0 0 0" Spacing="1 1 1">
+    <Piece Extent="0 1 0 1 0 1">
+      <PointData Scalars="s">
+        <DataArray type="UInt8" Name="s" format="ascii">0 1 2 3 4 5 6 7</DataArray>
+      </PointData>
+    </Pieces>
+  </ImageData>
+</VTKFile>
+VTI
+quiet mismatched.vti "mismatched tag"
 exit $fail
