@@ -5,7 +5,9 @@
 #include <vtkNew.h>
 #include <vtkStringArray.h>
 
+#include <exception>
 #include <filesystem>
+#include <new>
 
 namespace voxlab {
 
@@ -16,9 +18,8 @@ std::string DicomSeriesInfo::label() const {
   return s;
 }
 
-bool findDicomSeries(const std::string& folder, std::vector<DicomSeriesInfo>& series,
-                     std::string& error) {
-  series.clear();
+namespace {
+bool scan(const std::string& folder, std::vector<DicomSeriesInfo>& series, std::string& error) {
   std::error_code ec;
   if (!std::filesystem::is_directory(folder, ec)) {
     error = "'" + folder + "' is not a folder";
@@ -77,6 +78,24 @@ bool findDicomSeries(const std::string& folder, std::vector<DicomSeriesInfo>& se
     return false;
   }
   return true;
+}
+} // namespace
+
+bool findDicomSeries(const std::string& folder, std::vector<DicomSeriesInfo>& series,
+                     std::string& error) {
+  series.clear();
+  // The window calls this outside the loader's boundary, and vtk-dicom sizes a header element by
+  // what the file claims (fuzzing found a 1.2 KB file for which it asks for 822 MB): whatever it
+  // throws becomes the reason, never an exception in the caller.
+  try {
+    return scan(folder, series, error);
+  } catch (const std::bad_alloc&) {
+    error = "out of memory while reading the DICOM headers in '" + folder + "'";
+  } catch (const std::exception& e) {
+    error = "reading the DICOM headers in '" + folder + "' failed: " + e.what();
+  }
+  series.clear();
+  return false;
 }
 
 } // namespace voxlab

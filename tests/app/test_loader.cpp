@@ -20,6 +20,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sys/resource.h>
 
 using namespace voxlab;
 using Catch::Matchers::Contains;
@@ -331,4 +333,61 @@ TEST_CASE("a folder with two DICOM series lists both and loads the one asked for
   CHECK(r.volume.info.range[0] == 500.0);
   CHECK_THAT(r.volume.info.spacing[2], WithinAbs(2.5, 1e-3));
   CHECK_THAT(r.volume.info.note, Contains("of 2"));
+}
+
+TEST_CASE("a DICOM file whose header claims a huge element neither stops the scan nor grows it",
+          "[app][dicom][bad-input][dicom-scan]") {
+  // Found by fuzz_dicom_scan: 127 bytes of 0xFF after the tag (0020,0013) of a slice make
+  // vtk-dicom's header parser ask for 822 MB for a 1.2 KB file (untouched in a release build,
+  // shadowed by AddressSanitizer). The scan must list the intact series beside it, refuse the
+  // folder that holds only the hostile file with a reason, and not grow the process.
+  const fs::path dir = kOut / "huge_element";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "good");
+  fs::create_directories(dir / "bad");
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(4, 3, 2);
+  img->AllocateScalars(VTK_SHORT, 1);
+  auto* p = static_cast<short*>(img->GetScalarPointer());
+  for (int i = 0; i < 24; ++i) p[i] = static_cast<short>(7 * i);
+  vtkNew<vtkDICOMMRGenerator> generator;
+  vtkNew<vtkDICOMWriter> writer;
+  writer->SetGenerator(generator);
+  writer->SetSeriesDescription("good");
+  writer->SetFilePrefix((dir / "good").c_str());
+  writer->SetFilePattern("%s/S%04.4d.dcm");
+  writer->SetInputData(img);
+  writer->Write();
+  std::string slice;
+  {
+    std::ifstream in(dir / "good" / "S0001.dcm", std::ios::binary);
+    slice.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string tag("\x20\x00\x13\x00IS", 6); // (0020,0013) Instance Number, VR IS
+  const std::size_t at = slice.find(tag);
+  REQUIRE(at != std::string::npos);
+  std::string hostile = slice;
+  hostile.insert(at + 4, std::string(127, '\xff'));
+  for (const fs::path& f : {dir / "good" / "zz-hostile.dcm", dir / "bad" / "hostile.dcm"})
+    std::ofstream(f, std::ios::binary) << hostile;
+
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const long before = u.ru_maxrss;
+  std::vector<DicomSeriesInfo> series;
+  std::string error;
+  REQUIRE(findDicomSeries((dir / "good").string(), series, error));
+  REQUIRE(series.size() == 1);
+  CHECK(series[0].description == "good");
+  CHECK(series[0].fileCount == 2); // the two slices, not the hostile file
+  CHECK_FALSE(findDicomSeries((dir / "bad").string(), series, error));
+  CHECK_THAT(error, Contains("no DICOM image series found") && Contains("bad"));
+  const LoadResult r = loadVolume((dir / "good").string());
+  REQUIRE(r.ok);
+  CHECK(r.volume.info.dims[2] == 2);
+  CHECK(r.volume.info.range[1] == 7.0 * 23);
+  getrusage(RUSAGE_SELF, &u);
+#if !defined(__SANITIZE_ADDRESS__) // ASan poisons shadow memory for the 822 MB it is asked for
+  CHECK(u.ru_maxrss - before < 64 * 1024); // kB: the 64 MB bound of the bad-input matrix
+#endif
 }
