@@ -92,7 +92,7 @@ MapperRegistry withBuiltins() {
 
 } // namespace
 
-TEST_CASE("VoxLab's ray caster and VTK's mappers are registered through the plugin interface", "[plugin]") {
+TEST_CASE("plugins: VoxLab's ray caster and VTK's mappers are registered through the plugin interface", "[plugin]") {
   const auto& catalog = mapperCatalog();
   REQUIRE(catalog.size() >= 4);
   const char* ids[] = {mapper_id::kVoxlab, mapper_id::kGpu, mapper_id::kFixedPoint, mapper_id::kSmart};
@@ -113,7 +113,7 @@ TEST_CASE("VoxLab's ray caster and VTK's mappers are registered through the plug
   CHECK(defaultMapper(1).id == mapper_id::kFixedPoint);
 }
 
-TEST_CASE("The example plugin loads, describes itself and honours its settings", "[plugin]") {
+TEST_CASE("plugins: The example plugin loads, describes itself and honours its settings", "[plugin]") {
   MapperRegistry r = withBuiltins();
   REQUIRE(loadMapperPlugin(r, AIP_PLUGIN) == "");
   const MapperEntry* aip = r.find("aip");
@@ -137,7 +137,7 @@ TEST_CASE("The example plugin loads, describes itself and honours its settings",
   CHECK(r.entries().size() == 5);
 }
 
-TEST_CASE("Broken plugins are skipped with the file and the reason", "[plugin]") {
+TEST_CASE("plugins: Broken plugins are skipped with the file and the reason", "[plugin]") {
   MapperRegistry r = withBuiltins();
   const std::string dir = brokenPluginFolder();
   const std::vector<PluginProblem> problems =
@@ -160,7 +160,7 @@ TEST_CASE("Broken plugins are skipped with the file and the reason", "[plugin]")
   CHECK(r.find(mapper_id::kVoxlab)->label == "VoxLab CPU ray caster");
 }
 
-TEST_CASE("VOXLAB_PLUGIN_PATH puts the example's id into the catalogue of the command line", "[plugin][cli]") {
+TEST_CASE("plugins: VOXLAB_PLUGIN_PATH puts the example's id into the catalogue of the command line", "[plugin][cli]") {
   const Run without = runVoxlab("", "mappers");
   REQUIRE(without.exitCode == 0);
   CHECK(without.output.find("aip ") == std::string::npos);
@@ -177,7 +177,7 @@ TEST_CASE("VOXLAB_PLUGIN_PATH puts the example's id into the catalogue of the co
   CHECK(bad.output.find("--setting lower_fraction must be within 0 and 1") != std::string::npos);
 }
 
-TEST_CASE("voxlab render --mapper aip draws the average of a linear ramp along each ray", "[plugin][cli][gl]") {
+TEST_CASE("plugins: voxlab render --mapper aip draws the average of a linear ramp along each ray", "[plugin][cli][gl]") {
   // generated:ramp is f = (x + 1) / 2 over x in [-1, 1]; the grey-ramp preset maps [0, 1] to
   // black..white. Trilinear values of a linear field are exact and midpoint samples average a
   // linear function exactly, so a ray that enters and leaves through the two faces normal to
@@ -223,7 +223,7 @@ TEST_CASE("voxlab render --mapper aip draws the average of a linear ramp along e
   }
 }
 
-TEST_CASE("The command line reports broken plugins on stderr and renders with the rest", "[plugin][cli][gl]") {
+TEST_CASE("plugins: The command line reports broken plugins on stderr and renders with the rest", "[plugin][cli][gl]") {
   const std::string dir = brokenPluginFolder();
   const std::string out = std::string(VOXLAB_TEST_OUTPUT) + "/plugin_broken.png";
   const Run r = runVoxlab(dir, "render --input generated:sphere:16 --mapper voxlab --size 64x48 --frames 0 --out " + out);
@@ -244,7 +244,7 @@ TEST_CASE("The command line reports broken plugins on stderr and renders with th
   CHECK(none.output.find("mapper 'null-factory' (" BAD_NULL_FACTORY ") made no mapper") != std::string::npos);
 }
 
-TEST_CASE("VTK's GPU mapper draws the isosurface the catalogue says it has", "[plugin][cli][gl]") {
+TEST_CASE("plugins: VTK's GPU mapper draws the isosurface the catalogue says it has", "[plugin][cli][gl]") {
   // Its ISOSURFACE_BLEND reads the property's iso-surface values; without one it drew a blank
   // frame, so the scene gives it the value our mapper uses. Both sides must then cover the same
   // disc of the sphere distance field (the background is the renderer's dark grey).
@@ -263,4 +263,27 @@ TEST_CASE("VTK's GPU mapper draws the isosurface the catalogue says it has", "[p
   INFO("lit pixels: gpu " << gpu << ", voxlab " << ours);
   CHECK(ours > 0.2 * 96 * 96);
   CHECK(std::fabs(gpu - ours) < 0.1 * ours);
+}
+
+TEST_CASE("plugins: The window takes a plugin's mapper from the command line and shows its frame", "[plugin][ui][gl]") {
+  // The viewer validates --left against the same catalogue its pickers list; --screenshot
+  // renders the view once and quits. Single view: the image is the AIP of the ramp.
+  const std::string out = std::string(VOXLAB_TEST_OUTPUT) + "/plugin_window.png";
+  fs::remove(out);
+  const Run r = runVoxlab(aipFolder(), "generated:ramp:33 --left aip --single --preset grey-ramp --screenshot " + out);
+  INFO(r.output);
+  REQUIRE(r.exitCode == 0);
+  CHECK(r.output.find("left aip") != std::string::npos);
+  const Grey g = readPng(out);
+  REQUIRE(g.width > 100);
+  const int cx = g.width / 2, cy = g.height / 2;
+  CHECK(std::abs(g.at(cx, cy) - 127.5) <= 3.0); // f = 0.5 at the centre, give or take one pixel's step
+  for (int d = 4; d <= g.width / 8; d += 4) {
+    INFO("d = " << d);
+    CHECK(std::abs(g.at(cx - d, cy) + g.at(cx + d, cy) - 255) <= 6);
+  }
+  // Without the plugin the same command line is refused with the known ids.
+  const Run refused = runVoxlab("", "generated:ramp:33 --left aip --single --screenshot " + out);
+  CHECK(refused.exitCode == 2);
+  CHECK(refused.output.find("--left: unknown mapper 'aip'") != std::string::npos);
 }
