@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
   edited.camera.valid = true;
   edited.camera.parallel = true;
   edited.camera.parallelScale = 40;
-  edited.sides[1].mapper = "fixedpoint";
+  edited.sides[1].mapper = voxlab::mapper_id::kFixedPoint;
   edited.sides[0].mode = voxlab::core::RenderMode::Isosurface;
   edited.plane.enabled = true;
   edited.linked = true;
