@@ -44,6 +44,7 @@ voxlab_test(voxlab_render_tests
   LIBS voxlab_app LABELS "gl")
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp
+          ui/test_slice_views.cpp
           ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp
           ui/test_first_sight.cpp ui/test_async_view.cpp
   # One label, "gl-ui": catch_discover_tests splits a list and shifts the properties after it (the

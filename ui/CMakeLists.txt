@@ -6,6 +6,7 @@ add_library(voxlab_ui STATIC
   ComparisonDockStudy.cpp
   ComparisonImageWidget.cpp
   ComparisonView.cpp
+  Crosshair3D.cpp
   CutPlaneDock.cpp
   CutPlaneWidget.cpp
   HistogramWidget.cpp
@@ -22,8 +23,12 @@ add_library(voxlab_ui STATIC
   PluginStatus.cpp
   ScreenshotDialog.cpp
   SessionEdit.cpp
+  SliceCursor.cpp
+  SlicePanel.cpp
+  SliceView.cpp
   TransferFunctionDock.cpp
   TransferFunctionEditor.cpp
+  ViewLayoutArea.cpp
   VtkViewport.cpp)
 target_include_directories(voxlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voxlab_ui

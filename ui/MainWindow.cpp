@@ -10,6 +10,7 @@
 #include "SampleVolumes.h"
 #include "TransferPreset.h"
 #include "VolumeFormat.h"
+#include "ViewLayoutArea.h"
 #include "VtkViewport.h"
 #include "vtk/MapperCatalog.h"
 #include "PluginStatus.h"
@@ -49,7 +50,8 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   document_ = new Document(this);
   loader_ = new AsyncLoader(this);
   view_ = new ComparisonView(document_, this);
-  setCentralWidget(view_);
+  layoutArea_ = new ViewLayoutArea(document_, view_, options.screenshot.isEmpty(), this);
+  setCentralWidget(layoutArea_);
   info_ = new InfoDock(document_, this);
   addDockWidget(Qt::RightDockWidgetArea, info_);
   buildDocks();
@@ -97,6 +99,7 @@ void MainWindow::buildStatusBar() {
   frameStats_ = new QLabel(this);
   frameStats_->setObjectName("frameStats");
   frameStats_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  statusBar()->addWidget(layoutArea_->readout());
   statusBar()->addWidget(frameStats_, 1);
   statusBar()->addPermanentWidget(frameTimes_);
   statusBar()->addPermanentWidget(progress_);

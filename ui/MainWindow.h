@@ -29,6 +29,7 @@ class CutPlaneWidget;
 class LevoyDock;
 class RenderSettingsDock;
 class TransferFunctionDock;
+class ViewLayoutArea;
 
 // What to do with the session a viewer left behind when it did not close normally.
 enum class RestoreChoice { Ask, Restore, Discard };
@@ -59,6 +60,7 @@ public:
   void openSource(const QString& source, const QString& modalityHint = {});
   void openDefault();
   ComparisonView* view() const { return view_; }
+  ViewLayoutArea* layoutArea() const { return layoutArea_; } // the 3D views and the slice views
   Document* document() const { return document_; }
   QUndoStack* undoStack() const { return undo_; }
   TransferFunctionDock* transferDock() const { return tfDock_; }
@@ -118,6 +120,7 @@ private:
   Document* document_;
   AsyncLoader* loader_;
   ComparisonView* view_;
+  ViewLayoutArea* layoutArea_;
   InfoDock* info_;
   QUndoStack* undo_;
   TransferFunctionDock* tfDock_ = nullptr;

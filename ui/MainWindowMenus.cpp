@@ -13,6 +13,7 @@
 #include "SampleVolumes.h"
 #include "TransferFunctionDock.h"
 #include "TransferPreset.h"
+#include "ViewLayoutArea.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -70,6 +71,7 @@ void MainWindow::buildMenus() {
   side->setObjectName("actionSideBySide");
   single->setObjectName("actionSingle");
   (view_->layout() == ViewLayout::SideBySide ? side : single)->setChecked(true);
+  layoutArea_->addLayoutMenu(viewMenu);
   viewMenu->addSeparator();
   struct Move { const char* text; const char* key; double az, el; };
   for (const Move& m : {Move{"Rotate Left", "Left", -kOrbitStepDeg, 0}, Move{"Rotate Right", "Right", kOrbitStepDeg, 0},
@@ -203,6 +205,10 @@ void MainWindow::showShortcuts() {
          "<tr><td>Arrows / Shift + arrows</td><td>rotate / pan in steps</td></tr>"
          "<tr><td>+ / -</td><td>zoom in / out</td></tr>"
          "<tr><td>Ctrl+1 / Ctrl+2</td><td>single view / side by side</td></tr>"
+         "<tr><td>Ctrl+L</td><td>next layout: 3D side by side, 3D + three slices</td></tr>"
+         "<tr><td>Slice view: left click or drag</td><td>move the crosshair</td></tr>"
+         "<tr><td>Slice view: wheel, Page Up / Page Down</td><td>next / previous slice</td></tr>"
+         "<tr><td>Slice view: right drag</td><td>window (horizontal) and level (vertical)</td></tr>"
          "<tr><td>Alt+1 … Alt+6</td><td>presets (transfer function and technique)</td></tr>"
          "<tr><td>Ctrl+O, Ctrl+Shift+O</td><td>open file, open DICOM folder</td></tr>"
          "<tr><td>Ctrl+Shift+S</td><td>save screenshot</td></tr>"
