@@ -52,7 +52,6 @@ voxlab_test(voxlab_ui_tests
   # both still select these tests.
   LIBS voxlab_ui Qt6::Test LABELS "gl-ui")
 
-# The command line, end to end.
 # Mapper plugins (issue 11, item 8): broken plugins the loader must skip with a message, and the
 # example plugin (examples/mapper-plugin) end to end through `voxlab render`.
 if(TARGET voxlab_plugin_aip)
@@ -75,11 +74,12 @@ if(TARGET voxlab_plugin_aip)
   # prefix (configure + one file: about 30 s here).
   add_test(NAME examples.mapper_plugin.standalone
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plugin/standalone_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-            ${CMAKE_CURRENT_BINARY_DIR}/output/standalone-plugin $<TARGET_FILE:voxlab>)
+            ${CMAKE_CURRENT_BINARY_DIR}/output/standalone-plugin $<TARGET_FILE:voxlab> ${CMAKE_GENERATOR})
   set_tests_properties(examples.mapper_plugin.standalone PROPERTIES
     PASS_REGULAR_EXPRESSION "standalone example plugin: built, exports only its entry" TIMEOUT 300)
 endif()
 
+# The command line, end to end.
 add_test(NAME cli.info.generated COMMAND voxlab info generated:sphere:16)
 set_tests_properties(cli.info.generated PROPERTIES PASS_REGULAR_EXPRESSION "dimensions:  16 x 16 x 16")
 add_test(NAME cli.info.missing_file COMMAND voxlab info /nonexistent/volume.mhd)
