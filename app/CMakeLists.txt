@@ -8,6 +8,7 @@ add_library(voxlab_app STATIC
   AsyncLoader.cpp
   Autosave.cpp
   Cli.cpp
+  CliMappers.cpp
   CliRender.cpp
   DicomSeries.cpp
   Document.cpp
@@ -19,8 +20,10 @@ add_library(voxlab_app STATIC
   RayProbe.cpp
   ReaderRun.cpp
   Session.cpp
+  SceneSnapshot.cpp
   SideComparison.cpp
   SideSettings.cpp
+  SliceGeometry.cpp
   SpeedBench.cpp
   SpeedReport.cpp
   TransferFunction.cpp
@@ -28,7 +31,9 @@ add_library(voxlab_app STATIC
   VolumeFormat.cpp
   VolumeInfo.cpp
   VolumeLoader.cpp
+  VoxelReadout.cpp
   VtkMessageCapture.cpp
+  WindowLevel.cpp
   ${PROJECT_SOURCE_DIR}/data/presets.qrc)
 set_target_properties(voxlab_app PROPERTIES AUTORCC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(voxlab_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

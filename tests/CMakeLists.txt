@@ -36,19 +36,48 @@ voxlab_test(voxlab_app_tests
           app/test_gradient_histogram.cpp app/test_document.cpp app/test_accuracy_study.cpp
           app/test_bad_inputs.cpp app/test_limits.cpp app/test_async_loader.cpp
           app/test_vtk_message_capture.cpp app/test_valid_inputs.cpp
+          app/test_slice_geometry.cpp app/test_window_level.cpp
   LIBS voxlab_app ZLIB::ZLIB LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
-          render/test_equal_step.cpp render/test_speed_bench.cpp
+          render/test_equal_step.cpp render/test_speed_bench.cpp render/test_async_frames.cpp
   LIBS voxlab_app LABELS "gl")
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp
+          ui/test_slice_views.cpp
           ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp
-          ui/test_first_sight.cpp
+          ui/test_first_sight.cpp ui/test_async_view.cpp
   # One label, "gl-ui": catch_discover_tests splits a list and shifts the properties after it (the
   # skip expression was lost that way); ctest -L takes a regular expression, so -L gl and -L ui
   # both still select these tests.
   LIBS voxlab_ui Qt6::Test LABELS "gl-ui")
+
+# Mapper plugins (issue 11, item 8): broken plugins the loader must skip with a message, and the
+# example plugin (examples/mapper-plugin) end to end through `voxlab render`.
+if(TARGET voxlab_plugin_aip)
+  foreach(bad no_symbol wrong_version duplicate_id null_factory)
+    add_library(voxlab_bad_plugin_${bad} MODULE plugin/bad_${bad}.cpp)
+    target_include_directories(voxlab_bad_plugin_${bad} PRIVATE ${PROJECT_SOURCE_DIR}/renderers/plugin)
+    set_target_properties(voxlab_bad_plugin_${bad} PROPERTIES PREFIX "" OUTPUT_NAME bad_${bad} AUTOMOC OFF
+                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bad-plugins)
+  endforeach()
+  voxlab_test(voxlab_plugin_tests SOURCES plugin/test_mapper_plugins.cpp LIBS voxlab_vtk LABELS gl)
+  target_compile_definitions(voxlab_plugin_tests PRIVATE
+    VOXLAB_BINARY="$<TARGET_FILE:voxlab>" AIP_PLUGIN="$<TARGET_FILE:voxlab_plugin_aip>"
+    BAD_NO_SYMBOL="$<TARGET_FILE:voxlab_bad_plugin_no_symbol>"
+    BAD_WRONG_VERSION="$<TARGET_FILE:voxlab_bad_plugin_wrong_version>"
+    BAD_DUPLICATE_ID="$<TARGET_FILE:voxlab_bad_plugin_duplicate_id>"
+    BAD_NULL_FACTORY="$<TARGET_FILE:voxlab_bad_plugin_null_factory>")
+  add_dependencies(voxlab_plugin_tests voxlab voxlab_plugin_aip voxlab_bad_plugin_no_symbol
+                   voxlab_bad_plugin_wrong_version voxlab_bad_plugin_duplicate_id voxlab_bad_plugin_null_factory)
+  # The example on its own, against the header `cmake --install --component plugin-sdk` puts in a
+  # prefix (configure + one file: about 30 s here).
+  add_test(NAME examples.mapper_plugin.standalone
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plugin/standalone_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/output/standalone-plugin $<TARGET_FILE:voxlab> ${CMAKE_GENERATOR})
+  set_tests_properties(examples.mapper_plugin.standalone PROPERTIES
+    PASS_REGULAR_EXPRESSION "standalone example plugin: built, exports only its entry" TIMEOUT 300)
+endif()
 
 # The command line, end to end.
 add_test(NAME cli.info.generated COMMAND voxlab info generated:sphere:16)

@@ -2,9 +2,11 @@
 add_library(voxlab_ui STATIC
   ComparisonDock.cpp
   ComparisonDockControls.cpp
+  ComparisonDockRun.cpp
   ComparisonDockStudy.cpp
   ComparisonImageWidget.cpp
   ComparisonView.cpp
+  Crosshair3D.cpp
   CutPlaneDock.cpp
   CutPlaneWidget.cpp
   HistogramWidget.cpp
@@ -18,10 +20,15 @@ add_library(voxlab_ui STATIC
   MainWindowAutosave.cpp
   RayProbePanel.cpp
   RenderSettingsDock.cpp
+  PluginStatus.cpp
   ScreenshotDialog.cpp
   SessionEdit.cpp
+  SliceCursor.cpp
+  SlicePanel.cpp
+  SliceView.cpp
   TransferFunctionDock.cpp
   TransferFunctionEditor.cpp
+  ViewLayoutArea.cpp
   VtkViewport.cpp)
 target_include_directories(voxlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voxlab_ui

@@ -35,12 +35,16 @@ ComparisonScene::ComparisonScene(vtkRenderWindow* window) : window_(window) {
     attachTimer(side);
   }
   sides_[1].renderer->SetActiveCamera(sides_[0].renderer->GetActiveCamera());
-  setMapper(Side::Left, "voxlab"); // ours against VTK's CPU reference by default
-  setMapper(Side::Right, "fixedpoint");
+  setMapper(Side::Left, defaultMapper(0).id); // ours against VTK's CPU reference by default
+  setMapper(Side::Right, defaultMapper(1).id);
   updateViewports();
 }
 
 ComparisonScene::~ComparisonScene() {
+  // No job may call back into a window that is going away.
+  for (Side s : {Side::Left, Side::Right}) {
+    if (auto* ours = RayCastMapper::SafeDownCast(mapper(s))) ours->SetAsyncFullFrames(false);
+  }
   for (auto& side : sides_) {
     side.renderer->RemoveAllObservers();
     if (window_->HasRenderer(side.renderer)) {
@@ -112,12 +116,17 @@ bool ComparisonScene::setMapper(Side which, const std::string& mapperId) {
     return true;
   }
   vtkSmartPointer<vtkVolumeMapper> mapper = entry->create();
+  if (!mapper) {
+    return false; // a plugin's factory failed: the side keeps its mapper
+  }
   if (input_) {
     mapper->SetInputData(input_);
   }
   if (auto* old = side.volume->GetMapper()) {
+    if (auto* ours = RayCastMapper::SafeDownCast(old)) ours->SetAsyncFullFrames(false);
     old->ReleaseGraphicsResources(window_);
   }
+  applyAsync(mapper);
   side.volume->SetMapper(mapper);
   side.mapperId = mapperId;
   side.mapperLabel = entry->label;
@@ -129,7 +138,11 @@ void ComparisonScene::applySide(Side which) {
   SideState& side = sides_[index(which)];
   vtkVolumeMapper* m = mapper(which);
   if (!m) return;
-  applyTechnique(m, side.technique, input_);
+  if (const MapperEntry* entry = findMapper(side.mapperId)) {
+    entry->configure(m, side.technique, input_);
+    for (const auto& [key, value] : side.technique.mapperSettings) entry->setSetting(m, key, value);
+  }
+  applyIsoValue(side.volume->GetProperty(), side.technique, input_);
   side.label->SetInput(describeSide(side.mapperLabel, m, side.technique, input_).c_str());
 }
 
@@ -145,6 +158,50 @@ vtkVolumeMapper* ComparisonScene::mapper(Side side) const {
 void ComparisonScene::setTechnique(Side which, const Technique& technique) {
   sides_[index(which)].technique = technique;
   applySide(which);
+}
+
+void ComparisonScene::applyAsync(vtkVolumeMapper* m) {
+  if (auto* ours = RayCastMapper::SafeDownCast(m)) ours->SetAsyncFullFrames(asyncFrames(), frameReady_);
+}
+
+void ComparisonScene::setAsyncFrames(std::function<void()> frameReady) {
+  frameReady_ = std::move(frameReady);
+  for (Side s : {Side::Left, Side::Right}) applyAsync(mapper(s));
+}
+
+bool ComparisonScene::rendersOffUiThread(Side side) const {
+  return asyncFrames() && RayCastMapper::SafeDownCast(mapper(side)) != nullptr;
+}
+
+double ComparisonScene::lastFrameMs(Side side) const {
+  const auto* ours = RayCastMapper::SafeDownCast(mapper(side));
+  return ours && ours->GetAsyncFullFrames() ? ours->GetLastRenderMs() : sides_[index(side)].lastFrameMs;
+}
+
+bool ComparisonScene::fullFramesPending() const {
+  for (Side s : {Side::Left, Side::Right}) {
+    if (s == Side::Right && layout_ == ViewLayout::Single) continue;
+    const auto* ours = RayCastMapper::SafeDownCast(mapper(s));
+    if (ours && ours->IsFullFramePending()) return true;
+  }
+  return false;
+}
+
+bool ComparisonScene::hasUnshownFullFrames() const {
+  for (Side s : {Side::Left, Side::Right}) {
+    if (s == Side::Right && layout_ == ViewLayout::Single) continue;
+    const auto* ours = RayCastMapper::SafeDownCast(mapper(s));
+    if (ours && ours->HasUnshownFullFrame()) return true;
+  }
+  return false;
+}
+
+bool ComparisonScene::waitForFullFrames(double seconds) {
+  bool all = true;
+  for (Side s : {Side::Left, Side::Right}) {
+    if (auto* ours = RayCastMapper::SafeDownCast(mapper(s))) all = ours->WaitForFullFrame(seconds) && all;
+  }
+  return all;
 }
 
 std::string ComparisonScene::frameStats(Side side) const {
