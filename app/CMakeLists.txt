@@ -15,6 +15,7 @@ add_library(voxlab_app STATIC
   MemoryBudget.cpp
   GradientHistogram.cpp
   OffscreenRender.cpp
+  ViewChoice.cpp
   SampleVolumes.cpp
   SceneSetup.cpp
   RayProbe.cpp

@@ -1,5 +1,7 @@
 #include "OffscreenRender.h"
 
+#include "ViewChoice.h"
+
 #include "vtk/MapperCatalog.h"
 #include "vtk/RayCastMapper.h"
 
@@ -16,8 +18,7 @@
 namespace voxlab {
 
 void placeCamera(ComparisonScene& scene, const LoadedVolume& volume, const CameraMove& move) {
-  const bool medical = volume.info.modality == "CT" || volume.info.modality == "MR";
-  scene.resetCamera(medical ? ViewOrientation::Anterior : ViewOrientation::Default);
+  scene.resetCamera(initialOrientation(volume.info));
   vtkCamera* cam = scene.camera();
   cam->Azimuth(move.azimuth);
   cam->Elevation(move.elevation);

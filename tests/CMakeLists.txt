@@ -36,7 +36,7 @@ voxlab_test(voxlab_app_tests
           app/test_gradient_histogram.cpp app/test_document.cpp app/test_accuracy_study.cpp
           app/test_bad_inputs.cpp app/test_limits.cpp app/test_async_loader.cpp
           app/test_vtk_message_capture.cpp app/test_valid_inputs.cpp
-          app/test_slice_geometry.cpp app/test_window_level.cpp
+          app/test_slice_geometry.cpp app/test_window_level.cpp app/test_view_choice.cpp
   LIBS voxlab_app ZLIB::ZLIB LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
@@ -45,7 +45,7 @@ voxlab_test(voxlab_render_tests
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp
           ui/test_slice_views.cpp
-          ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp
+          ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp ui/test_standard_views.cpp
           ui/test_first_sight.cpp ui/test_async_view.cpp
   # One label, "gl-ui": catch_discover_tests splits a list and shifts the properties after it (the
   # skip expression was lost that way); ctest -L takes a regular expression, so -L gl and -L ui

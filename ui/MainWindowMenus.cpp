@@ -59,6 +59,27 @@ void MainWindow::buildMenus() {
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   viewMenu->addAction(tr("&Reset Camera"), QKeySequence(tr("R")), view_, &ComparisonView::resetCamera);
+  // The six standard directions (RAS: +x right, +y anterior, +z superior), Ctrl+Alt+1 .. 6.
+  QMenu* standard = viewMenu->addMenu(tr("Standard &Views"));
+  struct Direction {
+    const char* name;
+    const char* key;
+    ViewOrientation orientation;
+  };
+  static const Direction kDirections[] = {{QT_TR_NOOP("&Anterior"), "Ctrl+Alt+1", ViewOrientation::Anterior},
+                                          {QT_TR_NOOP("&Posterior"), "Ctrl+Alt+2", ViewOrientation::Posterior},
+                                          {QT_TR_NOOP("&Left"), "Ctrl+Alt+3", ViewOrientation::Left},
+                                          {QT_TR_NOOP("&Right"), "Ctrl+Alt+4", ViewOrientation::Right},
+                                          {QT_TR_NOOP("&Superior"), "Ctrl+Alt+5", ViewOrientation::Superior},
+                                          {QT_TR_NOOP("&Inferior"), "Ctrl+Alt+6", ViewOrientation::Inferior}};
+  for (const Direction& d : kDirections) {
+    QAction* a = standard->addAction(tr(d.name), QKeySequence(QString::fromLatin1(d.key)), this, [this, o = d.orientation] {
+      view_->scene().resetCamera(o);
+      view_->render();
+      emit view_->cameraMoved();
+    });
+    a->setObjectName(QStringLiteral("actionView") + QString(tr(d.name)).remove('&'));
+  }
   auto* layouts = new QActionGroup(this);
   QAction* side = viewMenu->addAction(tr("&Side by Side"), QKeySequence(tr("Ctrl+2")), this,
                                       [this] { view_->setLayout(ViewLayout::SideBySide); });
@@ -210,6 +231,7 @@ void MainWindow::showShortcuts() {
          "<tr><td>Slice view: wheel, Page Up / Page Down</td><td>next / previous slice</td></tr>"
          "<tr><td>Slice view: right drag</td><td>window (horizontal) and level (vertical)</td></tr>"
          "<tr><td>Alt+1 … Alt+6</td><td>presets (transfer function and technique)</td></tr>"
+         "<tr><td>Ctrl+Alt+1 … Ctrl+Alt+6</td><td>standard views: anterior, posterior, left, right, superior, inferior</td></tr>"
          "<tr><td>Ctrl+O, Ctrl+Shift+O</td><td>open file, open DICOM folder</td></tr>"
          "<tr><td>Ctrl+Shift+S</td><td>save screenshot</td></tr>"
          "<tr><td>Ctrl+S, Ctrl+Alt+O</td><td>save session, open session</td></tr>"

@@ -246,13 +246,24 @@ vtkRenderer* ComparisonScene::renderer(Side side) const { return sides_[index(si
 void ComparisonScene::resetCamera(ViewOrientation orientation) {
   vtkCamera* cam = camera();
   cam->SetFocalPoint(0, 0, 0);
-  if (orientation == ViewOrientation::Anterior) {
-    cam->SetPosition(0, 1, 0); // from the front (+y is anterior as VTK readers lay out CT/MR)
-    cam->SetViewUp(0, 0, 1);
-  } else {
-    cam->SetPosition(0, 0, 1);
-    cam->SetViewUp(0, 1, 0);
-  }
+  struct Pose {
+    double from[3], up[3];
+  };
+  auto pose = [](ViewOrientation o) -> Pose {
+    switch (o) {
+    case ViewOrientation::Anterior: return {{0, 1, 0}, {0, 0, 1}};
+    case ViewOrientation::Posterior: return {{0, -1, 0}, {0, 0, 1}};
+    case ViewOrientation::Left: return {{-1, 0, 0}, {0, 0, 1}};
+    case ViewOrientation::Right: return {{1, 0, 0}, {0, 0, 1}};
+    case ViewOrientation::Superior: return {{0, 0, 1}, {0, 1, 0}};
+    case ViewOrientation::Inferior: return {{0, 0, -1}, {0, 1, 0}};
+    case ViewOrientation::Default: break;
+    }
+    return {{0, 0, 1}, {0, 1, 0}};
+  };
+  const Pose p = pose(orientation);
+  cam->SetPosition(p.from);
+  cam->SetViewUp(p.up);
   sides_[0].renderer->ResetCamera();
   sides_[0].renderer->ResetCameraClippingRange();
 }

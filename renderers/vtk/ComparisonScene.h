@@ -26,7 +26,11 @@ enum class Side { Left = 0, Right = 1 };
 
 // Which way the camera looks at the volume after a reset. Medical data is stored x = patient
 // left-right, y = posterior-to-anterior, z = inferior-superior, so Anterior puts the face forward.
-enum class ViewOrientation { Default, Anterior };
+// Where the camera looks from. Default: down -z, y up. The six standard directions take the
+// volume's axes as RAS (+x right, +y anterior, +z superior, as VTK's readers lay out CT and MR):
+// Anterior looks from the front (+y) with superior up, Left from the patient's left (-x),
+// Superior from above (+z) with anterior up, and so on.
+enum class ViewOrientation { Default, Anterior, Posterior, Left, Right, Superior, Inferior };
 
 class ComparisonScene {
 public:
