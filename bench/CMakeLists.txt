@@ -8,3 +8,9 @@ add_executable(voxlab_bench_modes mode_bench.cpp)
 target_link_libraries(voxlab_bench_modes PRIVATE voxlab_app voxlab_warnings)
 vtk_module_autoinit(TARGETS voxlab_bench_modes MODULES ${VTK_LIBRARIES})
 set_target_properties(voxlab_bench_modes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The window under Xvfb: how long each mapper blocks the UI thread per frame (issue 11).
+add_executable(voxlab_bench_ui_block ui_block_bench.cpp)
+target_link_libraries(voxlab_bench_ui_block PRIVATE voxlab_ui voxlab_app voxlab_warnings)
+vtk_module_autoinit(TARGETS voxlab_bench_ui_block MODULES ${VTK_LIBRARIES})
+set_target_properties(voxlab_bench_ui_block PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

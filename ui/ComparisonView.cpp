@@ -337,23 +337,29 @@ void ComparisonView::resizeEvent(QResizeEvent* event) {
 }
 
 bool ComparisonView::waitForFullFrames(int timeoutMs) {
+  // Each round: the jobs under way finish, then a render shows them (and starts the full job
+  // after a coarse one), until every side of ours shows its full frame.
+  constexpr int kRounds = 4;
   QElapsedTimer clock;
   clock.start();
-  while (scene_->fullFramesPending()) {
-    if (clock.elapsed() > timeoutMs) return false;
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    scene_->waitForFullFrames(0.01);
+  for (int round = 0; round < kRounds && !scene_->fullFramesShown(); ++round) {
+    while (scene_->framesPending()) {
+      if (clock.elapsed() > timeoutMs) return false;
+      QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+      scene_->waitForFullFrames(0.01);
+    }
+    viewport_->requestRender();
+    viewport_->grabFramebuffer(); // paints now: shows what the jobs computed
   }
-  return true;
+  return scene_->fullFramesShown();
 }
 
 QImage ComparisonView::grab(ScreenshotScope scope) {
   QImage full = viewport_->grabFramebuffer();
   // A screenshot shows the full frame, not the coarse one our mapper shows while it computes.
   constexpr int kFullFrameTimeoutMs = 600000;
-  if (scene_->fullFramesPending() || scene_->hasUnshownFullFrames()) {
+  if (!scene_->fullFramesShown()) {
     waitForFullFrames(kFullFrameTimeoutMs);
-    viewport_->requestRender();
     full = viewport_->grabFramebuffer();
   }
   if (scope == ScreenshotScope::WholeView || scene_->layout() == ViewLayout::Single) {

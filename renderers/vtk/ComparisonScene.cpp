@@ -178,13 +178,23 @@ double ComparisonScene::lastFrameMs(Side side) const {
   return ours && ours->GetAsyncFullFrames() ? ours->GetLastRenderMs() : sides_[index(side)].lastFrameMs;
 }
 
-bool ComparisonScene::fullFramesPending() const {
+bool ComparisonScene::framesPending() const {
   for (Side s : {Side::Left, Side::Right}) {
     if (s == Side::Right && layout_ == ViewLayout::Single) continue;
     const auto* ours = RayCastMapper::SafeDownCast(mapper(s));
-    if (ours && ours->IsFullFramePending()) return true;
+    if (ours && ours->IsFramePending()) return true;
   }
   return false;
+}
+
+bool ComparisonScene::fullFramesShown() const {
+  if (!input_) return true;
+  for (Side s : {Side::Left, Side::Right}) {
+    if (s == Side::Right && layout_ == ViewLayout::Single) continue;
+    const auto* ours = RayCastMapper::SafeDownCast(mapper(s));
+    if (ours && ours->GetAsyncFullFrames() && !ours->GetShownFrameFull()) return false;
+  }
+  return true;
 }
 
 bool ComparisonScene::hasUnshownFullFrames() const {

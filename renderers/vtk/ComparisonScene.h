@@ -83,10 +83,12 @@ public:
   // Whether the side computes its full frames off the calling thread (our mapper with async
   // frames); VTK's mappers always render inside VTK's render call.
   bool rendersOffUiThread(Side side) const;
-  // Our mapper on a shown side is computing a full frame / holds one not shown yet.
-  bool fullFramesPending() const;
+  // Our mapper on a shown side is computing a frame (coarse or full) / holds a finished full
+  // frame not shown yet / shows full frames (true as well with no input or no such side).
+  bool framesPending() const;
   bool hasUnshownFullFrames() const;
-  // Until no full frame is being computed on a shown side; false on timeout.
+  bool fullFramesShown() const;
+  // Until no frame is being computed on a shown side; false on timeout.
   bool waitForFullFrames(double seconds);
 
 private:

@@ -19,6 +19,7 @@ void FrameJob::start(core::RayCaster& caster, Input input, std::function<void()>
     running_ = true;
     haveResult_ = false;
     key_ = input.frame.key;
+    full_ = input.frame.full;
     result_ = {};
   }
   cancelled_ = false;
@@ -59,7 +60,6 @@ void FrameJob::run(core::RayCaster& caster, Input in, std::function<void()> done
   for (const core::RenderStats& s : stats) f.stats += s;
   f.plan = caster.plan().describe();
   f.derivedBytes = caster.derivedBytes();
-  f.full = true;
   f.renderMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
   const bool completed = !cancelled_;
   {
@@ -106,6 +106,11 @@ bool FrameJob::running() const {
 std::uint64_t FrameJob::key() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return key_;
+}
+
+bool FrameJob::full() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return key_ != 0 && full_;
 }
 
 bool FrameJob::hasResult() const {

@@ -1,6 +1,6 @@
 #pragma once
-// One full-quality frame of our mapper computed on a worker thread (issue 11: the window never
-// stalls). The UI thread snapshots everything the frame needs (parameters, frame geometry, the
+// One frame of our mapper computed on a worker thread (issue 11: the window never stalls): a
+// full-quality frame, or the coarse frame of a camera in motion. The UI thread snapshots everything the frame needs (parameters, frame geometry, the
 // depth limits read from the Z-buffer) and hands the prepared-for caster over; the worker
 // prepares the caster and casts the tiles with vtkSMPTools, checking a cancel flag before each
 // tile, stores the image and calls `done` (on the worker: it must only post a re-render, never
@@ -48,7 +48,7 @@ public:
     core::RenderParams params;
     core::FrameGeometry geometry;
     std::vector<float> depthLimits; // per rendered pixel, size[0] per row; empty: none
-    FrameImage frame;               // key, placement and size; the pixels are filled in
+    FrameImage frame;               // key, quality, placement and size; the pixels are filled in
     int threads = 0;                // 0: all cores
     // Keeps the volume's scalars alive while the worker reads them.
     vtkSmartPointer<vtkObject> keepAlive;
@@ -68,6 +68,7 @@ public:
   bool wait(double seconds);
   bool running() const;        // started, not yet finished or cancelled
   std::uint64_t key() const;   // of the running or finished job; 0 when none
+  bool full() const;           // the running or finished job computes a full-quality frame
   // Moves the finished image out (true once per job); false while running or after cancel().
   bool take(FrameImage& out);
   bool hasResult() const;
@@ -86,6 +87,7 @@ private:
   bool running_ = false;
   bool haveResult_ = false;
   std::uint64_t key_ = 0;
+  bool full_ = false;
   FrameImage result_;
   Hook hook_;
 };

@@ -61,17 +61,22 @@ public:
   // The parameters the next frame would use, for tests and the CLI.
   core::RenderParams BuildParams(vtkVolume* vol, bool interactive) const;
 
-  // Full-quality frames off the UI thread (issue 11). When on, a still frame whose camera and
-  // parameters (its key) have no full image yet shows the coarse frame of that key at once and
-  // starts a FrameJob; `frameReady` runs on the worker when the job is done and must only ask
-  // for a re-render (never block on the UI thread); the next Render() with the same key shows
-  // the full frame. A new key (camera, size, parameters, volume) cancels the job: its image is
-  // never shown. Only with Technique::interactiveAdjust (the coarse frame is the placeholder);
+  // Frames off the UI thread (issue 11). When on, Render() never computes a frame while the
+  // camera moves: each coarse frame is computed by a FrameJob on a worker and shown when it is
+  // done (the view shows the newest finished one, so it lags the mouse by at most a frame). A
+  // still frame whose camera and parameters (its key) have no full image yet shows a coarse
+  // frame of that key (computed here at once, unless a coarse job for that key is already
+  // under way) and starts a full-quality job. `frameReady` runs on the worker when a job is
+  // done and must only ask for a re-render (never block on the UI thread); the next Render()
+  // shows the frame. A still frame of another key cancels a full job: its image is never
+  // shown. Only with Technique::interactiveAdjust (the coarse frame is the placeholder);
   // reference renders stay synchronous. Off by default.
   void SetAsyncFullFrames(bool on, std::function<void()> frameReady = {});
   bool GetAsyncFullFrames() const { return AsyncFullFrames; }
-  bool IsFullFramePending() const { return Job.running(); }   // a job is computing
-  bool HasUnshownFullFrame() const { return Job.hasResult(); } // done, for the next Render()
+  bool IsFullFramePending() const { return Job.running() && Job.full(); } // a full job computes
+  bool IsFramePending() const { return Job.running(); }                   // any job computes
+  bool HasUnshownFullFrame() const { return Job.hasResult() && Job.full(); } // for the next Render()
+  // Until no job (coarse or full) computes; false on timeout.
   bool WaitForFullFrame(double seconds) { return Job.wait(seconds); }
   void CancelFullFrame() { Job.cancel(); }
   // The key of what Render() showed last and whether it was the full frame; FrameKey() is the
@@ -104,7 +109,7 @@ private:
   std::vector<float> DepthLimits(vtkRenderer* ren, const FrameSetup& f) const;
   // Computes a frame now, on this thread, into Shown.
   void RenderNow(vtkRenderer* ren, vtkVolume* vol, bool interactive, std::uint64_t key);
-  void StartFullFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_t key);
+  void StartFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_t key, bool interactive);
   void Adopt(FrameImage&& frame); // becomes the shown frame, with its stats and plan
   void ShowFrame(vtkRenderer* ren, vtkVolume* vol);
 

@@ -180,11 +180,18 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
     return;
   }
   const std::uint64_t key = this->FrameKey(ren, vol);
-  if (this->Job.key() != key) this->Job.cancel(); // stale: its image is never shown
+  // A job for another key: a full one is stale and never shown; a coarse one goes on while the
+  // camera moves (its frame is the newest the view can show) and is stale once it rests.
+  if (this->Job.key() != key && (this->Job.full() || !interactive)) this->Job.cancel();
   FrameImage done;
   if (this->Job.take(done)) this->Adopt(std::move(done));
-  if (this->Shown.key != key) this->RenderNow(ren, vol, true, key); // the coarse frame, now
-  if (!interactive && !this->Shown.full && !this->Job.running()) this->StartFullFrameJob(ren, vol, key);
+  if (interactive) {
+    if (this->Shown.key != key && !this->Job.running()) this->StartFrameJob(ren, vol, key, true);
+  } else {
+    const bool coarseComing = this->Job.running() && this->Job.key() == key && !this->Job.full();
+    if (this->Shown.key != key && !coarseComing) this->RenderNow(ren, vol, true, key); // placeholder, now
+    if (this->Shown.key == key && !this->Shown.full && !this->Job.running()) this->StartFrameJob(ren, vol, key, false);
+  }
   this->ShowFrame(ren, vol);
   this->TimeToDraw = (vtkTimerLog::GetUniversalTime() - start);
 }
@@ -250,12 +257,18 @@ void RayCastMapper::RenderNow(vtkRenderer* ren, vtkVolume* vol, bool interactive
   this->Adopt(std::move(frame));
 }
 
-void RayCastMapper::StartFullFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_t key) {
+void RayCastMapper::StartFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_t key, bool interactive) {
+  const int factor = interactive ? std::max(1, this->TechniqueSettings.interactiveImageFactor) : 1;
   FrameSetup f;
-  if (!this->BindInput() || !this->SetupFrame(ren, vol, 1, f)) return;
+  if (!this->BindInput() || !this->SetupFrame(ren, vol, factor, f)) {
+    this->Shown = {};
+    this->Shown.key = key; // off screen: nothing to show for this key
+    this->Shown.full = true;
+    return;
+  }
   FrameJob::Input in;
   this->ReadLights(ren);
-  in.params = this->BuildParams(vol, false);
+  in.params = this->BuildParams(vol, interactive);
   in.geometry = f.g;
   in.depthLimits = this->DepthLimits(ren, f); // the Z-buffer is read here, on the GL thread
   in.frame.key = key;
@@ -266,11 +279,12 @@ void RayCastMapper::StartFullFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uin
   in.frame.origin[0] = f.x0;
   in.frame.origin[1] = f.y0;
   in.frame.depth = f.depth;
-  in.frame.factor = 1;
+  in.frame.factor = factor;
+  in.frame.full = !interactive;
   in.threads = this->TechniqueSettings.threads;
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
   in.keepAlive = input->GetPointData()->GetScalars();
-  this->PreparedFactor = 1; // the worker prepares the caster before anything else
+  this->PreparedFactor = factor; // the worker prepares the caster before anything else
   this->Caster->setDepthLimits(nullptr, 0);
   this->Job.start(*this->Caster, std::move(in), this->FrameReady);
 }

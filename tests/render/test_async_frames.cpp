@@ -1,7 +1,7 @@
 // Our mapper's full frames off the render thread (issue 11): the frame the async path finally
 // shows equals the synchronous render of the same camera; a job that a camera change cancels
 // never shows its image, and neither does one that finished for the old camera; frames while
-// the camera moves stay synchronous and coarse. Needs an X server.
+// the camera moves are coarse and computed on the worker too. Needs an X server.
 #include <vtkSMPTools.h> // before anything that defines `emit` (TBB uses the word)
 
 #include "OffscreenRender.h"
@@ -175,16 +175,24 @@ TEST_CASE("async full frames: a job finished for an old camera is not shown", "[
   CHECK(maxChannelDifference(shown, syncShot(f.loaded.volume, f.syncProperty, async.scene->camera())) <= 1);
 }
 
-TEST_CASE("async full frames: frames while the camera moves are coarse and start no job", "[render][gl][async]") {
+TEST_CASE("async full frames: frames while the camera moves are coarse and computed on the worker", "[render][gl][async]") {
   Fixture f;
   TestScene async(f.loaded.volume, f.property, true);
+  async.shot();
+  REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+  async.shot();
+  REQUIRE(async.ours()->GetShownFrameFull());
+  const std::uint64_t rest = async.ours()->GetShownFrameKey();
   async.window->SetDesiredUpdateRate(kInteractiveRate);
   for (int step = 0; step < 3; ++step) {
     async.orbit(5.0);
-    async.shot();
+    async.shot(); // shows the newest finished frame and starts a coarse job: never a full one
     CHECK_FALSE(async.ours()->IsFullFramePending());
+    REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+    async.shot(); // the coarse frame of this camera
     CHECK_FALSE(async.ours()->GetShownFrameFull());
     CHECK(async.ours()->GetShownFrameKey() == async.currentKey());
+    CHECK(async.ours()->GetShownFrameKey() != rest);
   }
   // Release: the same camera at still quality keeps the coarse frame and computes the full one.
   const std::uint64_t key = async.ours()->GetShownFrameKey();
@@ -193,9 +201,10 @@ TEST_CASE("async full frames: frames while the camera moves are coarse and start
   CHECK(async.ours()->GetShownFrameKey() == key);
   CHECK((async.ours()->IsFullFramePending() || async.ours()->HasUnshownFullFrame()));
   REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
-  async.shot();
+  const RgbImage shown = async.shot();
   CHECK(async.ours()->GetShownFrameFull());
   CHECK(async.ours()->GetShownFrameKey() == key);
+  CHECK(maxChannelDifference(shown, syncShot(f.loaded.volume, f.syncProperty, async.scene->camera())) <= 1);
   // A parameter change is a new key as well.
   Technique t = async.scene->technique(Side::Left);
   t.mode = core::RenderMode::Mip;

@@ -1,7 +1,7 @@
 // The window never waits for our mapper's full frame (issue 11): while a full frame computes
 // on the worker the event loop runs (a timer fires, the job still open), the frame arrives by
-// itself through the posted re-render, and a mouse drag renders coarse frames with no job
-// until the release starts one. The VTK side's tooltip says it renders on the UI thread.
+// itself through the posted re-render, and a mouse drag shows coarse frames computed on the
+// worker, with no full job until the release starts one. The VTK side's tooltip says it renders on the UI thread.
 #include <vtkSMPTools.h> // before Qt's `emit`
 
 #include "ComparisonDock.h"
@@ -73,7 +73,7 @@ TEST_CASE("async view: the event loop runs while a full frame computes", "[ui][g
   ours->SetFrameJobHookForTesting({});
 }
 
-TEST_CASE("async view: a mouse drag renders coarse frames, the release computes the full one", "[ui][gl][async]") {
+TEST_CASE("async view: a mouse drag shows coarse frames from the worker, the release computes the full one", "[ui][gl][async]") {
   app();
   MainWindow window(cpuWindowOptions());
   REQUIRE(showAndLoad(window, {1100, 700}, kSource));
@@ -86,14 +86,22 @@ TEST_CASE("async view: a mouse drag renders coarse frames, the release computes 
   QSignalSpy frames(vp, &VtkViewport::frameRendered);
   const QPoint c = vp->rect().center();
   QTest::mousePress(vp, Qt::LeftButton, Qt::NoModifier, c);
+  bool fullJobWhileDragging = false;
   for (int i = 1; i <= 4; ++i) {
     frames.clear();
     QTest::mouseMove(vp, c + QPoint(12 * i, 4 * i));
     REQUIRE(waitFor(frames, kFrameTimeoutMs));
-    CHECK_FALSE(ours->IsFullFramePending());
-    CHECK_FALSE(ours->GetShownFrameFull());
+    fullJobWhileDragging = fullJobWhileDragging || ours->IsFullFramePending();
   }
-  const std::uint64_t dragged = ours->GetShownFrameKey();
+  CHECK_FALSE(fullJobWhileDragging);
+  // The coarse frame of the last position arrives by itself (computed on the worker).
+  vtkVolumeCollection* volumes = view->scene().renderer(Side::Left)->GetVolumes();
+  volumes->InitTraversal();
+  vtkVolume* volume = volumes->GetNextVolume();
+  const std::uint64_t dragged = ours->FrameKey(view->scene().renderer(Side::Left), volume);
+  CHECK(QTest::qWaitFor([&] { return ours->GetShownFrameKey() == dragged; }, kFrameTimeoutMs));
+  CHECK_FALSE(ours->GetShownFrameFull());
+  CHECK_FALSE(ours->IsFullFramePending());
   frames.clear();
   QTest::mouseRelease(vp, Qt::LeftButton, Qt::NoModifier, c + QPoint(48, 16));
   REQUIRE(waitFor(frames, kFrameTimeoutMs));
