@@ -1,5 +1,7 @@
 #include "DicomSeries.h"
 
+#include "io/DicomProbe.h"
+
 #include <vtkDICOMDirectory.h>
 #include <vtkDICOMItem.h>
 #include <vtkNew.h>
@@ -31,7 +33,8 @@ bool scan(const std::string& folder, std::vector<DicomSeriesInfo>& series, std::
   constexpr int kScanDepth = 4; // patient/study/series folder trees are rarely deeper
   constexpr std::size_t kMaxFiles = 20000;
   vtkNew<vtkStringArray> names;
-  std::size_t skipped = 0;
+  std::size_t skipped = 0, refused = 0;
+  std::string firstClaim; // the first refused file and why, for the message
   bool tooMany = false;
   namespace fs = std::filesystem;
   for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, ec);
@@ -41,6 +44,13 @@ bool scan(const std::string& folder, std::vector<DicomSeriesInfo>& series, std::
     if (it->is_directory(statError)) continue;
     if (!it->is_regular_file(statError)) { // follows links: a link to a FIFO is skipped too
       ++skipped;
+      continue;
+    }
+    // vtk-dicom allocates what a header claims; a file claiming more than it holds never gets there.
+    const std::string claim = dicomHeaderProblem(it->path().string());
+    if (!claim.empty()) {
+      if (firstClaim.empty()) firstClaim = it->path().filename().string() + ": " + claim;
+      ++refused;
       continue;
     }
     if (static_cast<std::size_t>(names->GetNumberOfValues()) >= kMaxFiles) {
@@ -74,7 +84,10 @@ bool scan(const std::string& folder, std::vector<DicomSeriesInfo>& series, std::
   }
   if (series.empty()) {
     error = "no DICOM image series found in '" + folder + "'" +
-            (skipped ? " (" + std::to_string(skipped) + " entries that are not regular files skipped)" : "");
+            (skipped ? " (" + std::to_string(skipped) + " entries that are not regular files skipped)" : "") +
+            (refused ? " (" + std::to_string(refused) + " files whose header claims more than they hold, e.g. " +
+                           firstClaim + ")"
+                     : "");
     return false;
   }
   return true;

@@ -23,7 +23,7 @@ target_link_libraries(voxlab_fuzz_json PUBLIC voxlab_io Qt6::Core VTK::Rendering
 # The DICOM folder scan (app/DicomSeries.cpp) with vtk-dicom, which parses each file's header.
 add_library(voxlab_fuzz_dicom STATIC ${PROJECT_SOURCE_DIR}/app/DicomSeries.cpp)
 target_include_directories(voxlab_fuzz_dicom PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(voxlab_fuzz_dicom PUBLIC VTK::CommonCore VTK::DICOM)
+target_link_libraries(voxlab_fuzz_dicom PUBLIC voxlab_io VTK::CommonCore VTK::DICOM)
 
 set(VOXLAB_FUZZERS
   fld_header tar_gz plist metaimage_header nrrd_header nifti_header nifti_gz_header vti_header

@@ -5,6 +5,7 @@ add_library(voxlab_io STATIC
   TarGzArchive.cpp
   PropertyList.cpp
   Inv3Reader.cpp
+  DicomProbe.cpp
   HeaderCheck.cpp
   HeaderFile.cpp
   MetaImageHeaderCheck.cpp

@@ -335,7 +335,7 @@ TEST_CASE("a folder with two DICOM series lists both and loads the one asked for
   CHECK_THAT(r.volume.info.note, Contains("of 2"));
 }
 
-TEST_CASE("a DICOM file whose header claims a huge element neither stops the scan nor grows it",
+TEST_CASE("DICOM files whose header claims a huge element neither stop the scan nor grow it",
           "[app][dicom][bad-input][dicom-scan]") {
   // Found by fuzz_dicom_scan: 127 bytes of 0xFF after the tag (0020,0013) of a slice make
   // vtk-dicom's header parser ask for 822 MB for a 1.2 KB file (untouched in a release build,
@@ -370,6 +370,15 @@ TEST_CASE("a DICOM file whose header claims a huge element neither stops the sca
   hostile.insert(at + 4, std::string(127, '\xff'));
   for (const fs::path& f : {dir / "good" / "zz-hostile.dcm", dir / "bad" / "hostile.dcm"})
     std::ofstream(f, std::ios::binary) << hostile;
+  // The second finding: a meta element (0002,FFFF) with an unknown VR, read as a 4-byte length of
+  // 4294967086, for which vtk-dicom asked malloc for 4 GB. The probe in front refuses it.
+  // It goes after (0002,0000) UL (12 bytes at 132) and (0002,0001) OB of 2 (14 bytes), at 158.
+  std::string claims4g = slice;
+  REQUIRE(claims4g.compare(128, 4, "DICM") == 0);
+  claims4g.insert(158, std::string("\x02\x00\xff\xff\xff\xff\x00\x00\x2e\xff\xff\xff", 12));
+  fs::create_directories(dir / "bad4g");
+  for (const fs::path& f : {dir / "good" / "zz-claims4g.dcm", dir / "bad4g" / "claims4g.dcm"})
+    std::ofstream(f, std::ios::binary) << claims4g;
 
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -379,9 +388,12 @@ TEST_CASE("a DICOM file whose header claims a huge element neither stops the sca
   REQUIRE(findDicomSeries((dir / "good").string(), series, error));
   REQUIRE(series.size() == 1);
   CHECK(series[0].description == "good");
-  CHECK(series[0].fileCount == 2); // the two slices, not the hostile file
+  CHECK(series[0].fileCount == 2); // the two slices, not the hostile files
   CHECK_FALSE(findDicomSeries((dir / "bad").string(), series, error));
   CHECK_THAT(error, Contains("no DICOM image series found") && Contains("bad"));
+  CHECK_FALSE(findDicomSeries((dir / "bad4g").string(), series, error));
+  CHECK_THAT(error, Contains("1 files whose header claims more than they hold") &&
+                        Contains("claims4g.dcm: element (0002,FFFF) claims 4294967086 bytes"));
   const LoadResult r = loadVolume((dir / "good").string());
   REQUIRE(r.ok);
   CHECK(r.volume.info.dims[2] == 2);
