@@ -10,7 +10,7 @@
 
 namespace voxlab {
 
-constexpr std::size_t kDicomProbeBytes = 256 * 1024; // headers end long before this
+constexpr std::size_t kDicomProbeBytes = 64 * 1024; // headers end long before this; a longer one is walked this far
 
 // Empty when nothing in the header claims more than the file holds (or the walk reached the
 // pixel data, the end of what it read, or a deflated data set); otherwise the reason:
