@@ -129,6 +129,7 @@ private:
   vtkMTimeType ConvertedTime = 0;
   std::size_t DerivedBytes = 0;
   bool AsyncFullFrames = false;
+  bool LastRenderInMotion = false; // the last Render() was interactive
   std::function<void()> FrameReady;
   FrameJob Job; // declared last: destroyed (cancelled and joined) first
   std::string PlanDescription;

@@ -185,11 +185,21 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   if (this->Job.key() != key && (this->Job.full() || !interactive)) this->Job.cancel();
   FrameImage done;
   if (this->Job.take(done)) this->Adopt(std::move(done));
+  const bool released = this->LastRenderInMotion && !interactive; // the camera came to rest
+  this->LastRenderInMotion = interactive;
   if (interactive) {
     if (this->Shown.key != key && !this->Job.running()) this->StartFrameJob(ren, vol, key, true);
   } else {
     const bool coarseComing = this->Job.running() && this->Job.key() == key && !this->Job.full();
-    if (this->Shown.key != key && !coarseComing) this->RenderNow(ren, vol, true, key); // placeholder, now
+    if (this->Shown.key != key && !coarseComing) {
+      // The placeholder of a new key: after a motion its last coarse frame comes from the
+      // worker as the others did; a jump at rest (keys, parameters) shows it at once.
+      if (released && !this->Shown.full) {
+        this->StartFrameJob(ren, vol, key, true);
+      } else {
+        this->RenderNow(ren, vol, true, key);
+      }
+    }
     if (this->Shown.key == key && !this->Shown.full && !this->Job.running()) this->StartFrameJob(ren, vol, key, false);
   }
   this->ShowFrame(ren, vol);

@@ -194,17 +194,47 @@ TEST_CASE("async full frames: frames while the camera moves are coarse and compu
     CHECK(async.ours()->GetShownFrameKey() == async.currentKey());
     CHECK(async.ours()->GetShownFrameKey() != rest);
   }
-  // Release: the same camera at still quality keeps the coarse frame and computes the full one.
-  const std::uint64_t key = async.ours()->GetShownFrameKey();
+  // Released before the last position's coarse frame is in (the jobs held open by the hook):
+  // that frame still comes from the worker, the render computes nothing, then the full frame.
+  std::atomic<bool> open{true};
+  std::atomic<int> entered{0};
+  async.ours()->SetFrameJobHookForTesting([&](const std::atomic<bool>& cancel) {
+    ++entered;
+    while (open && !cancel) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  });
+  auto waitEntered = [&](int n) {
+    for (int i = 0; i < 100000 && entered < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return entered >= n;
+  };
+  const std::uint64_t lagging = async.ours()->GetShownFrameKey();
+  async.orbit(5.0);
+  async.shot();
+  REQUIRE(waitEntered(1)); // the coarse job of the last position, held
   async.window->SetDesiredUpdateRate(kStillRate);
   async.shot();
+  CHECK(async.ours()->GetShownFrameKey() == lagging);
+  CHECK(async.ours()->IsFramePending());
+  CHECK_FALSE(async.ours()->IsFullFramePending()); // the coarse frame first
+  open = false;
+  REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+  open = true;
+  async.shot(); // the coarse frame of the rest position; the full job starts and is held
+  const std::uint64_t key = async.ours()->GetShownFrameKey();
+  CHECK(key == async.currentKey());
+  CHECK_FALSE(async.ours()->GetShownFrameFull());
+  REQUIRE(waitEntered(2));
+  CHECK(async.ours()->IsFullFramePending());
+  async.shot(); // nothing new while it computes
   CHECK(async.ours()->GetShownFrameKey() == key);
-  CHECK((async.ours()->IsFullFramePending() || async.ours()->HasUnshownFullFrame()));
+  CHECK_FALSE(async.ours()->GetShownFrameFull());
+  open = false;
   REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
   const RgbImage shown = async.shot();
   CHECK(async.ours()->GetShownFrameFull());
   CHECK(async.ours()->GetShownFrameKey() == key);
+  CHECK(entered == 2);
   CHECK(maxChannelDifference(shown, syncShot(f.loaded.volume, f.syncProperty, async.scene->camera())) <= 1);
+  async.ours()->SetFrameJobHookForTesting({});
   // A parameter change is a new key as well.
   Technique t = async.scene->technique(Side::Left);
   t.mode = core::RenderMode::Mip;
