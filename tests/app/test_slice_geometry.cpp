@@ -71,7 +71,7 @@ TEST_CASE("with the identity direction the views lie as in radiology, RAS world"
   }
 }
 
-TEST_CASE("the direction matrix decides the axes and letters; the patient stays the right way up", "[app][slices]") {
+TEST_CASE("the direction matrix decides the axes and letters, the patient stays the right way up", "[app][slices]") {
   SECTION("LPS-stored data (i towards the left, j towards the back)") {
     const SliceGeometry g({4, 5, 6}, {1, 1, 1}, {0, 0, 0}, {-1, 0, 0, 0, -1, 0, 0, 0, 1});
     checkVec(g.indexToWorld(Index3{1, 2, 3}), {-1, -2, 3});
