@@ -338,11 +338,11 @@ void ComparisonView::resizeEvent(QResizeEvent* event) {
 
 bool ComparisonView::waitForFullFrames(int timeoutMs) {
   // Each round: the jobs under way finish, then a render shows them (and starts the full job
-  // after a coarse one), until every side of ours shows its full frame.
+  // after a coarse one), until every side of ours shows the current frame (full at rest).
   constexpr int kRounds = 4;
   QElapsedTimer clock;
   clock.start();
-  for (int round = 0; round < kRounds && !scene_->fullFramesShown(); ++round) {
+  for (int round = 0; round < kRounds && !scene_->framesSettled(); ++round) {
     while (scene_->framesPending()) {
       if (clock.elapsed() > timeoutMs) return false;
       QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
@@ -351,14 +351,14 @@ bool ComparisonView::waitForFullFrames(int timeoutMs) {
     viewport_->requestRender();
     viewport_->grabFramebuffer(); // paints now: shows what the jobs computed
   }
-  return scene_->fullFramesShown();
+  return scene_->framesSettled();
 }
 
 QImage ComparisonView::grab(ScreenshotScope scope) {
   QImage full = viewport_->grabFramebuffer();
   // A screenshot shows the full frame, not the coarse one our mapper shows while it computes.
   constexpr int kFullFrameTimeoutMs = 600000;
-  if (!scene_->fullFramesShown()) {
+  if (!scene_->framesSettled()) {
     waitForFullFrames(kFullFrameTimeoutMs);
     full = viewport_->grabFramebuffer();
   }

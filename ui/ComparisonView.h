@@ -44,7 +44,8 @@ public:
   // What the window shows now, in device pixels; a side is cropped from the whole view. Waits
   // (running events) for our mapper's full frames, so a screenshot is never the coarse frame.
   QImage grab(ScreenshotScope scope);
-  // Runs events (and renders) until every side of ours shows its full frame; false after timeoutMs.
+  // Runs events (and renders) until every side of ours shows the current frame, full at rest
+  // (coarse while a control is dragged); false after timeoutMs.
   bool waitForFullFrames(int timeoutMs);
   // The note over a side whose MinIP came out empty (hidden otherwise), for the tests.
   QLabel* emptyHint(Side side) const { return emptyHint_[static_cast<int>(side)]; }

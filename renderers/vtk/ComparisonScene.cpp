@@ -187,12 +187,17 @@ bool ComparisonScene::framesPending() const {
   return false;
 }
 
-bool ComparisonScene::fullFramesShown() const {
+bool ComparisonScene::framesSettled() const {
   if (!input_) return true;
+  constexpr double kInteractiveRate = 1.0; // as RayCastMapper: frames/s above which VTK is interacting
+  const bool interacting = window_->GetDesiredUpdateRate() >= kInteractiveRate;
   for (Side s : {Side::Left, Side::Right}) {
     if (s == Side::Right && layout_ == ViewLayout::Single) continue;
-    const auto* ours = RayCastMapper::SafeDownCast(mapper(s));
-    if (ours && ours->GetAsyncFullFrames() && !ours->GetShownFrameFull()) return false;
+    auto* ours = RayCastMapper::SafeDownCast(mapper(s));
+    if (!ours || !ours->GetAsyncFullFrames()) continue;
+    const SideState& side = sides_[index(s)];
+    if (ours->GetShownFrameKey() != ours->FrameKey(side.renderer, side.volume)) return false;
+    if (!interacting && !ours->GetShownFrameFull()) return false;
   }
   return true;
 }

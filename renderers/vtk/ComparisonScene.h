@@ -84,10 +84,11 @@ public:
   // frames); VTK's mappers always render inside VTK's render call.
   bool rendersOffUiThread(Side side) const;
   // Our mapper on a shown side is computing a frame (coarse or full) / holds a finished full
-  // frame not shown yet / shows full frames (true as well with no input or no such side).
+  // frame not shown yet / shows the frame of the current camera and settings at the quality
+  // the window asks for (full at rest, coarse while interacting; true with no input).
   bool framesPending() const;
   bool hasUnshownFullFrames() const;
-  bool fullFramesShown() const;
+  bool framesSettled() const;
   // Until no frame is being computed on a shown side; false on timeout.
   bool waitForFullFrames(double seconds);
 

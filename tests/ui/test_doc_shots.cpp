@@ -58,6 +58,7 @@ TEST_CASE("docs/ui.md screenshots", "[.docs]") {
   window.transferDock()->raise();
   window.settingsDock()->raise();
   QApplication::processEvents(); // a raised tab lays out before it is grabbed
+  window.view()->waitForFullFrames(600000); // our mapper's full frames, not its coarse placeholders
   save(window.grab().toImage(), dir, "window.png");
   save(window.transferDock()->grab().toImage(), dir, "dock-transfer-function.png");
   save(window.settingsDock()->grab().toImage(), dir, "dock-render-settings.png");
