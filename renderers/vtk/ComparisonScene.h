@@ -87,10 +87,13 @@ public:
   // Whether the side computes its full frames off the calling thread (our mapper with async
   // frames); VTK's mappers always render inside VTK's render call.
   bool rendersOffUiThread(Side side) const;
-  // Our mapper on a shown side is computing a full frame / holds one not shown yet.
-  bool fullFramesPending() const;
+  // Our mapper on a shown side is computing a frame (coarse or full) / holds a finished full
+  // frame not shown yet / shows the frame of the current camera and settings at the quality
+  // the window asks for (full at rest, coarse while interacting; true with no input).
+  bool framesPending() const;
   bool hasUnshownFullFrames() const;
-  // Until no full frame is being computed on a shown side; false on timeout.
+  bool framesSettled() const;
+  // Until no frame is being computed on a shown side; false on timeout.
   bool waitForFullFrames(double seconds);
 
 private:
