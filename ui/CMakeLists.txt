@@ -18,9 +18,9 @@ add_library(voxlab_ui STATIC
   MainWindowScreenshots.cpp
   MainWindowSession.cpp
   MainWindowAutosave.cpp
+  PluginStatus.cpp
   RayProbePanel.cpp
   RenderSettingsDock.cpp
-  PluginStatus.cpp
   ScreenshotDialog.cpp
   SessionEdit.cpp
   SliceCursor.cpp

@@ -12,8 +12,8 @@
 #include "VolumeFormat.h"
 #include "ViewLayoutArea.h"
 #include "VtkViewport.h"
-#include "vtk/MapperCatalog.h"
 #include "PluginStatus.h"
+#include "vtk/MapperCatalog.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -104,10 +104,10 @@ void MainWindow::buildStatusBar() {
   statusBar()->addPermanentWidget(frameTimes_);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
+  if (QLabel* skipped = makePluginStatusLabel(this)) statusBar()->addPermanentWidget(skipped);
 }
 
 void MainWindow::addRecent(const QString& source) {
-  if (QLabel* skipped = makePluginStatusLabel(this)) statusBar()->addPermanentWidget(skipped);
   if (source.startsWith("generated:")) {
     return;
   }
