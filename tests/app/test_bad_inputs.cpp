@@ -23,7 +23,14 @@ using namespace voxlab::hostile;
 using Catch::Matchers::Contains;
 
 namespace {
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer keeps freed blocks in its quarantine (256 MB by default) and adds shadow
+// memory, so peak RSS grows with what a refusal allocated and freed: the 20,001-file DICOM scan
+// peaked at +86 MB there (+<10 MB in a release build). The bound stays 64 MB without it.
+constexpr std::uint64_t kMemoryBound = 160ull << 20;
+#else
 constexpr std::uint64_t kMemoryBound = 64ull << 20;
+#endif
 
 struct Hostile {
   const char* what;   // the class of input, for the report

@@ -179,7 +179,7 @@ TEST_CASE("transfer functions with many points are built in one pass or refused"
   CHECK(tf == before);
 }
 
-TEST_CASE("a preset with the most points allowed applies in one pass; one more is refused",
+TEST_CASE("a preset with the most points allowed applies in one pass, one more is refused",
           "[app][limits][transfer][preset]") {
   // A relative preset (positions 0..1 of the volume's range) at the limit in all three lists:
   // colour r = f, g = 1 - f, opacity a = f, gradient opacity over magnitudes 0..100.

@@ -22,7 +22,7 @@ VolumeInfo info(int nx, int ny, int nz, double sx, double sy, double sz, const c
 }
 } // namespace
 
-TEST_CASE("a thin volume faces its largest side; others face front or down z", "[app][view]") {
+TEST_CASE("a thin volume faces its largest side, others face front or down z", "[app][view]") {
   // A 3-slice axial CT series: 256 x 256 x 6 mm, viewed from above instead of edge-on.
   CHECK(initialOrientation(info(512, 512, 3, 0.5, 0.5, 2.0, "CT")) == ViewOrientation::Superior);
   // The default head CT's shape (256 x 256 x 108 at about 1 mm): from the front.

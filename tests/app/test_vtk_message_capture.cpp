@@ -52,7 +52,7 @@ TEST_CASE("truncation warnings are told from ordinary ones", "[app][vtk-capture]
   CHECK(cleanVtkMessage("ERROR: In x.cxx, line 12\nvtkNrrdReader (0x1234): bad sizes\n\n") == "bad sizes");
 }
 
-TEST_CASE("what a capture holds never reaches stderr; other threads' messages still do", "[app][vtk-capture]") {
+TEST_CASE("what a capture holds never reaches stderr, other threads' messages still do", "[app][vtk-capture]") {
   // VTK 9.1's logger echoed every error to stderr before the output window saw it, so a refused
   // file printed VTK's "vtkXMLParser.cxx:375 ERR|" line beside our message. stderr goes to a file
   // here while one message is captured and another is sent from a thread that is not capturing.

@@ -119,8 +119,8 @@ TEST_CASE("the vector ray set-up gives PixelRays::at's rays and the sample grid'
   const int dims[3] = {30, 26, 22};
   const double spacing[3] = {1.0, 1.5, 0.7};
   const std::int64_t targets = kernels::compiledTargets();
-  for (std::int64_t bit = 1; bit != 0 && bit <= targets; bit <<= 1) {
-    if (!(targets & bit)) continue;
+  for (std::int64_t rest = targets; rest != 0; rest &= rest - 1) { // each target bit, lowest first
+    const std::int64_t bit = rest & -rest;
     kernels::forceTarget(bit);
     INFO("target " << kernels::targetName());
     SECTION(std::string("oblique, midpoint grid, depth limits: ") + kernels::targetName()) {
