@@ -21,25 +21,6 @@ namespace {
 
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-// A perspective camera at `eye` looking down -z (OpenGL's projection, inverted by hand).
-FrameGeometry perspective(const int dims[3], int w, int h, Vec3 eye) {
-  FrameGeometry g;
-  const double a = static_cast<double>(w) / h, f = 1.0 / std::tan(0.5 * 40.0 * 3.14159265358979323846 / 180.0);
-  const double n = 1.0, far = 500.0;
-  const double m[16] = {a / f, 0, 0, eye.x, 0, 1 / f, 0, eye.y, 0, 0, 0, -1, 0, 0, (n - far) / (2 * far * n),
-                        (far + n) / (2 * far * n)};
-  // world = T(eye) P^-1: P^-1's rows, with the eye added to x, y, z through w.
-  const double pinv[16] = {a / f, 0, 0, 0, 0, 1 / f, 0, 0, 0, 0, 0, -1, 0, 0, m[14], m[15]};
-  Mat4 p, t;
-  for (int i = 0; i < 16; ++i) p.m[i] = pinv[i];
-  t.m[3] = eye.x, t.m[7] = eye.y, t.m[11] = eye.z;
-  g.worldFromNdc = multiply(t, p);
-  g.viewportWidth = w;
-  g.viewportHeight = h;
-  (void)dims;
-  return g;
-}
-
 void checkView(const FrameGeometry& g, const int dims[3], bool limits, bool midpoint, double step) {
   const PixelRays rays(g, dims);
   kernels::PixelPlanes planes;
@@ -130,7 +111,7 @@ TEST_CASE("the vector ray set-up gives PixelRays::at's rays and the sample grid'
       checkView(orthoDownZ(dims, spacing, 53, 41, 6.0), dims, false, false, 0.5);
     }
     SECTION(std::string("perspective, midpoint grid: ") + kernels::targetName()) {
-      checkView(perspective(dims, 64, 48, {14.5, 12.5, 80.0}), dims, true, true, 0.29);
+      checkView(perspectiveView(64, 48, {14.5, 12.5, 80.0}, 40.0), dims, true, true, 0.29);
     }
   }
   kernels::forceTarget(0);

@@ -148,22 +148,6 @@ TEST_CASE("denormal voxels: the table resolves a range of 1e-38", "[core][hard][
 }
 
 namespace {
-// A perspective camera at `eye` looking down -z, near plane 1 world unit in front of it (OpenGL's
-// projection inverted by hand), index = world.
-FrameGeometry perspectiveAt(int w, int h, Vec3 eye) {
-  FrameGeometry g;
-  const double a = static_cast<double>(w) / h, f = 1.0 / std::tan(0.5 * 50.0 * 3.14159265358979323846 / 180.0);
-  const double n = 1.0, far = 500.0;
-  const double pinv[16] = {a / f, 0, 0, 0, 0, 1 / f, 0, 0, 0, 0, 0, -1, 0, 0, (n - far) / (2 * far * n), (far + n) / (2 * far * n)};
-  Mat4 p, t;
-  for (int i = 0; i < 16; ++i) p.m[i] = pinv[i];
-  t.m[3] = eye.x, t.m[7] = eye.y, t.m[11] = eye.z;
-  g.worldFromNdc = multiply(t, p);
-  g.viewportWidth = w;
-  g.viewportHeight = h;
-  return g;
-}
-
 // Every pixel's colour on the packet path (renderTile) and the scalar one (castRay).
 struct TwoPaths {
   std::vector<std::uint8_t> packets;
@@ -286,7 +270,7 @@ TEST_CASE("the camera inside the volume: rays start at the near plane, inside", 
   // units. Every pixel's ray starts inside: none is empty, none longer than the box allows.
   const Grid<float> g = makeGrid<float>(21, 21, 21, [](int, int, int) { return 0.5f; });
   RenderParams p = compositeParams(constantTable({1, 1, 1, 0.05f}), 0.5);
-  const FrameGeometry view = perspectiveAt(33, 33, {10, 10, 10});
+  const FrameGeometry view = perspectiveView(33, 33, {10, 10, 10}, 50.0);
   const TwoPaths both = renderTwoPaths(g, p, view);
   const std::size_t centre = 16 * 33 + 16;
   CHECK_THAT(both.scalar[centre].a, WithinAbs(beerLambert(0.05, 9.0), 1e-5));
