@@ -236,6 +236,9 @@ void RayCaster::prepareSide(bool back) {
     }
     mix(&levoyBoundBuilds_, sizeof levoyBoundBuilds_);
   }
+  // Only the packet kernels read the micro level (no cut plane, trilinear, SIMD on).
+  const bool packets = !plan_.cutPlane && params_.simdKernels && params_.interpolation == Interpolation::Trilinear;
+  mix(&packets, sizeof packets);
   if (key == ctx.visibilityKey && !ctx.visible.empty()) return;
   ctx.visibilityKey = key;
   auto canSee = [&](float lo, float hi, const std::vector<float>& gradient, std::size_t b) {
@@ -268,7 +271,7 @@ void RayCaster::prepareSide(bool back) {
     ctx.macroVisible[b] = canSee(bg.macroMinimum(b), bg.macroMaximum(b), st_->gradientMacro, b) ? 1 : 0;
   }
   ctx.microVisible.clear();
-  if (!back && (p.mode == RenderMode::Composite || levoy)) {
+  if (!back && packets && (p.mode == RenderMode::Composite || levoy)) {
     std::vector<float> lo, hi;
     bound_->microRanges(ctx.microDims, lo, hi);
     const std::vector<float> gradient =
