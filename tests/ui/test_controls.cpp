@@ -193,6 +193,9 @@ TEST_CASE("file dialogs start in the folder the last one used", "[ui][gl][contro
   });
   QTest::keyClick(&window, Qt::Key_S, Qt::ControlModifier | Qt::ShiftModifier);
   CHECK(QFileInfo(shotDialogDir) == QFileInfo(first.path()));
+  // The window grabs once our sides show their full frame, which now comes from a worker:
+  // the file appears after a few event-loop turns, not within the key press (up to 10 s).
+  for (int i = 0; i < 200 && !QFileInfo::exists(shot); ++i) QTest::qWait(50);
   CHECK(QFileInfo::exists(shot));
 
   // Ctrl+O then starts there (back in the window: without a window manager the closed dialogs
