@@ -13,6 +13,7 @@ add_library(voxlab_app STATIC
   DicomSeries.cpp
   Document.cpp
   MemoryBudget.cpp
+  NiceTicks.cpp
   GradientHistogram.cpp
   OffscreenRender.cpp
   ViewChoice.cpp
