@@ -26,7 +26,7 @@ voxlab_test(voxlab_core_tests
   SOURCES core/test_histogram.cpp core/test_analytic_field.cpp core/test_image_metrics.cpp
           core/test_sampling.cpp core/test_raycast_iso.cpp core/test_raycast_modes.cpp
           core/test_raycast_shading.cpp core/test_raycast_plan.cpp core/test_raycast_hardcases.cpp
-          core/test_accuracy_knobs.cpp core/test_packet_kernels.cpp core/test_ray_setup.cpp core/test_raycast_extremes.cpp
+          core/test_accuracy_knobs.cpp core/test_packet_kernels.cpp core/test_ray_setup.cpp core/test_clip_region.cpp core/test_raycast_extremes.cpp
   LIBS voxlab_core Threads::Threads LABELS core)
 voxlab_test(voxlab_io_tests
   SOURCES io/test_fld.cpp io/test_tar_inv3.cpp
@@ -41,7 +41,7 @@ voxlab_test(voxlab_app_tests
   LIBS voxlab_app ZLIB::ZLIB LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
-          render/test_equal_step.cpp render/test_speed_bench.cpp render/test_async_frames.cpp
+          render/test_equal_step.cpp render/test_speed_bench.cpp render/test_async_frames.cpp render/test_crop_clip.cpp
   LIBS voxlab_app LABELS "gl")
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp

@@ -6,36 +6,53 @@
 
 namespace voxlab::core {
 
-bool clipToBox(Ray& ray, const int dims[3], double t0, double t1) {
+bool ClipRegion::cropped() const {
+  if (planeCount > 0) return true;
+  for (int a = 0; a < 3; ++a)
+    if (lo[a] != -INFINITY || hi[a] != INFINITY) return true;
+  return false;
+}
 
-  for (int a = 0; a < 3; ++a) {
+bool clipToBox(Ray& ray, const int dims[3], double t0, double t1) {
+  return clipToRegion(ray, dims, ClipRegion{}, t0, t1);
+}
+
+bool clipToRegion(Ray& ray, const int dims[3], const ClipRegion& region, double t0, double t1) {
+  bool empty = false;
+  for (int a = 0; a < 3 && !empty; ++a) {
     const double o = ray.origin[a];
     const double d = ray.direction[a];
-    const double hi = static_cast<double>(dims[a] - 1);
-    if (std::isnan(o) || std::isnan(d)) { // std::max/min below would silently drop a NaN
-      t0 = 1.0;
-      t1 = 0.0;
-      break;
-    }
-    if (d == 0.0) {
-      if (o < 0.0 || o > hi) {
-        t0 = 1.0;
-        t1 = 0.0;
-        break;
+    const double lo = std::max(0.0, region.lo[a]);
+    const double hi = std::min(static_cast<double>(dims[a] - 1), region.hi[a]);
+    if (std::isnan(o) || std::isnan(d) || !(lo <= hi)) { // max/min would silently drop a NaN
+      empty = true;
+    } else if (d == 0.0) {
+      empty = o < lo || o > hi;
+    } else {
+      double ta = (lo - o) / d;
+      double tb = (hi - o) / d;
+      if (ta > tb) {
+        std::swap(ta, tb);
       }
-      continue;
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
     }
-    double ta = (0.0 - o) / d;
-    double tb = (hi - o) / d;
-    if (ta > tb) {
-      std::swap(ta, tb);
+  }
+  for (int p = 0; p < std::min(region.planeCount, ClipRegion::kMaxPlanes) && !empty; ++p) {
+    const double* q = region.planes[p];
+    const double s0 = ((q[0] * ray.origin[0] + q[1] * ray.origin[1]) + q[2] * ray.origin[2]) + q[3];
+    const double rate = (q[0] * ray.direction[0] + q[1] * ray.direction[1]) + q[2] * ray.direction[2];
+    if (rate == 0.0) {
+      empty = !(s0 >= 0.0);
+    } else if (rate > 0.0) {
+      t0 = std::max(t0, -s0 / rate);
+    } else {
+      t1 = std::min(t1, -s0 / rate);
     }
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
   }
   ray.tNear = t0;
   ray.tFar = t1;
-  if (!(t0 <= t1)) { // also catches NaN from a degenerate camera
+  if (empty || !(t0 <= t1)) { // also catches NaN from a degenerate camera
     ray.tNear = 1.0;
     ray.tFar = 0.0;
     return false;
@@ -63,7 +80,7 @@ Ray subpixelRay(const FrameGeometry& g, double px, double py, const int dims[3],
   r.origin = g.indexFromWorld.transformPoint(nearW);
   const Vec3 farI = g.indexFromWorld.transformPoint(farW);
   r.direction = (farI - r.origin) * (1.0 / len);
-  clipToBox(r, dims, 0.0, std::min(len, maxDistance));
+  clipToRegion(r, dims, g.clip, 0.0, std::min(len, maxDistance));
   return r;
 }
 
@@ -127,7 +144,7 @@ Ray PixelRays::at(int px, int py, double maxDistance) const {
   r.worldDirection = dW * inv;
   r.origin = nearI;
   r.direction = (farI - nearI) * inv;
-  clipToBox(r, dims_, 0.0, std::min(len, maxDistance));
+  clipToRegion(r, dims_, g_.clip, 0.0, std::min(len, maxDistance));
   return r;
 }
 

@@ -26,6 +26,22 @@ struct Ray {
 // edges are handled without 0 * inf. Returns false (and an empty interval) on a miss.
 bool clipToBox(Ray& ray, const int dims[3], double t0, double t1);
 
+// Where rays may sample, in index space: the volume box, narrowed by VTK's cropping (a sub-box;
+// the mapper's subvolume flags) and by clipping planes (the half-space x.n + d >= 0 is kept,
+// as VTK keeps the side a plane's normal points to). The default region is the whole box; a
+// NaN bound is no bound, a crop with lo > hi on an axis keeps nothing.
+struct ClipRegion {
+  static constexpr int kMaxPlanes = 6; // as VTK's GPU mapper
+  double lo[3] = {-INFINITY, -INFINITY, -INFINITY};
+  double hi[3] = {INFINITY, INFINITY, INFINITY};
+  int planeCount = 0;
+  double planes[kMaxPlanes][4] = {}; // (nx, ny, nz, d), index space
+  bool cropped() const;
+};
+// clipToBox against the region: the box [max(0, lo), min(n - 1, hi)], then each plane in
+// order; the same operations as the packet path's vector set-up, so both get the same bits.
+bool clipToRegion(Ray& ray, const int dims[3], const ClipRegion& region, double t0, double t1);
+
 // What the ray caster needs of the camera and the volume placement.
 struct FrameGeometry {
   Mat4 worldFromNdc; // inverse of the camera's composite projection (NDC -> world)
@@ -34,10 +50,11 @@ struct FrameGeometry {
   int viewportWidth = 1, viewportHeight = 1; // in image pixels (after coarsening)
   int originX = 0, originY = 0;              // first rendered pixel within the viewport
   Vec3 worldCenter; // centre of the volume box in world coordinates (the slicer's plane)
+  ClipRegion clip;  // cropping and clipping planes; every ray is clipped to it
 };
 
 // The ray through the centre of image pixel (px, py), relative to originX/originY, clipped to
-// the box of a volume with `dims` voxels.
+// the box of a volume with `dims` voxels and to g.clip.
 // `maxDistance` (world units from the near plane) ends the ray early, e.g. at opaque geometry.
 Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3],
              double maxDistance = INFINITY);

@@ -106,8 +106,8 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
   kernels::RayPacket packet;
   kernels::RayLanes lanesOut;
   kernels::PixelPlanes planes;
-  const bool vectorSetup = st_->rays.planes(planes.base, planes.dx, planes.dy);
-  for (int a = 0; a < 3; ++a) planes.hi[a] = static_cast<double>(bound_->dims[a] - 1);
+  bool vectorSetup = st_->rays.planes(planes.base, planes.dx, planes.dy);
+  vectorSetup = kernels::setClipRegion(planes, geometry_.clip, bound_->dims) && vectorSetup;
   kernels::PacketPixels pixels;
   pixels.step = dt;
   pixels.midpoint = midpoint;

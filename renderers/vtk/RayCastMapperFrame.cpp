@@ -6,6 +6,8 @@
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkPropCollection.h>
 #include <vtkRayCastImageDisplayHelper.h>
@@ -51,6 +53,47 @@ void worldFromIndexOf(vtkVolume* vol, vtkImageData* input, vtkMatrix4x4* out) {
   }
   vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), dataFromIndex, out);
 }
+
+// VTK's cropping and clipping planes as the ray caster's index-space region. Cropping planes
+// are in the data's coordinates (origin and spacing, before the volume's matrix) and only the
+// subvolume flags are supported, as by the GPU mapper's common use; clipping planes are world
+// planes keeping the side their normal points to. Non-finite planes are dropped.
+core::ClipRegion clipRegionOf(vtkVolumeMapper* mapper, vtkImageData* input, vtkMatrix4x4* worldFromIndex) {
+  core::ClipRegion region;
+  if (mapper->GetCropping() && mapper->GetCroppingRegionFlags() == VTK_CROP_SUBVOLUME) {
+    double planes[6], spacing[3], origin[3];
+    mapper->GetCroppingRegionPlanes(planes);
+    input->GetSpacing(spacing);
+    input->GetOrigin(origin);
+    for (int a = 0; a < 3; ++a) {
+      double lo = (planes[2 * a] - origin[a]) / spacing[a], hi = (planes[2 * a + 1] - origin[a]) / spacing[a];
+      if (lo > hi) std::swap(lo, hi); // a negative spacing
+      if (std::isfinite(lo) && std::isfinite(hi)) region.lo[a] = lo, region.hi[a] = hi;
+    }
+  }
+  if (vtkPlaneCollection* planes = mapper->GetClippingPlanes()) {
+    vtkCollectionSimpleIterator it;
+    planes->InitTraversal(it);
+    for (vtkPlane* p = planes->GetNextPlane(it); p && region.planeCount < core::ClipRegion::kMaxPlanes;
+         p = planes->GetNextPlane(it)) {
+      double n[3], o[3];
+      p->GetNormal(n);
+      p->GetOrigin(o);
+      // Keep n.(x - o) >= 0 with x = A i + b: (A^T n).i + n.(b - o) >= 0.
+      double* q = region.planes[region.planeCount];
+      bool finite = true;
+      for (int c = 0; c < 3; ++c) {
+        q[c] = n[0] * worldFromIndex->GetElement(0, c) + n[1] * worldFromIndex->GetElement(1, c) +
+               n[2] * worldFromIndex->GetElement(2, c);
+        finite = finite && std::isfinite(q[c]);
+      }
+      q[3] = 0.0;
+      for (int r = 0; r < 3; ++r) q[3] += n[r] * (worldFromIndex->GetElement(r, 3) - o[r]);
+      if (finite && std::isfinite(q[3]) && (q[0] != 0.0 || q[1] != 0.0 || q[2] != 0.0)) ++region.planeCount;
+    }
+  }
+  return region;
+}
 } // namespace
 
 bool RayCastMapper::SetupFrame(vtkRenderer* ren, vtkVolume* vol, int factor, FrameSetup& f) const {
@@ -82,6 +125,7 @@ bool RayCastMapper::SetupFrame(vtkRenderer* ren, vtkVolume* vol, int factor, Fra
   const int vw = (W + factor - 1) / factor, vh = (H + factor - 1) / factor;
   g.viewportWidth = vw;
   g.viewportHeight = vh;
+  g.clip = clipRegionOf(const_cast<RayCastMapper*>(this), input, worldFromIndex);
 
   // Only the pixels the volume's box covers are cast; the nearest corner gives the depth.
   int x0 = 0, y0 = 0, x1 = vw, y1 = vh;
@@ -137,6 +181,11 @@ std::uint64_t RayCastMapper::FrameKey(vtkRenderer* ren, vtkVolume* vol) {
   vtkNew<vtkMatrix4x4> worldFromIndex;
   worldFromIndexOf(vol, input, worldFromIndex);
   k.bytes(worldFromIndex->GetData(), 16 * sizeof(double));
+  const core::ClipRegion clip = clipRegionOf(this, input, worldFromIndex); // planes change on their own
+  k.bytes(clip.lo, sizeof clip.lo); // member by member: the struct has padding
+  k.bytes(clip.hi, sizeof clip.hi);
+  k.add(clip.planeCount);
+  k.bytes(clip.planes, sizeof clip.planes);
   k.add(this->GetMTime());
   k.add(vol->GetMTime());
   k.add(input->GetMTime());

@@ -21,11 +21,23 @@ namespace {
 
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// A crop box inside the volume and two oblique clipping planes (a slab), index space.
+FrameGeometry clipped(FrameGeometry g) {
+  g.clip.lo[0] = 3.25, g.clip.hi[0] = 24.0;
+  g.clip.lo[2] = -5.0, g.clip.hi[2] = 17.5; // below 0: the volume's own face applies
+  g.clip.planeCount = 2;
+  const double n[3] = {0.3, -0.8, 0.52};
+  for (int c = 0; c < 3; ++c) g.clip.planes[0][c] = n[c], g.clip.planes[1][c] = -n[c];
+  g.clip.planes[0][3] = 2.0;  // keeps n.x >= -2
+  g.clip.planes[1][3] = 6.5;  // keeps n.x <= 6.5
+  return g;
+}
+
 void checkView(const FrameGeometry& g, const int dims[3], bool limits, bool midpoint, double step) {
   const PixelRays rays(g, dims);
   kernels::PixelPlanes planes;
   REQUIRE(rays.planes(planes.base, planes.dx, planes.dy));
-  for (int a = 0; a < 3; ++a) planes.hi[a] = dims[a] - 1.0;
+  REQUIRE(kernels::setClipRegion(planes, g.clip, dims));
   const int lanes = kernels::lanes();
   int hits = 0, misses = 0;
   for (int y = 0; y < g.viewportHeight; ++y) {
@@ -112,6 +124,10 @@ TEST_CASE("the vector ray set-up gives PixelRays::at's rays and the sample grid'
     }
     SECTION(std::string("perspective, midpoint grid: ") + kernels::targetName()) {
       checkView(perspectiveView(64, 48, {14.5, 12.5, 80.0}, 40.0), dims, true, true, 0.29);
+    }
+    SECTION(std::string("cropped and clipped by a slab: ") + kernels::targetName()) {
+      checkView(clipped(rotatedView(dims, 61, 47)), dims, true, true, 0.37);
+      checkView(clipped(orthoDownZ(dims, spacing, 53, 41, 6.0)), dims, false, false, 0.5);
     }
   }
   kernels::forceTarget(0);

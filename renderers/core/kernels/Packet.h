@@ -10,6 +10,9 @@
 #include "core/RenderStats.h"
 #include "core/Volume.h"
 
+namespace voxlab::core {
+struct ClipRegion;
+}
 namespace voxlab::core::kernels {
 
 constexpr int kMaxLanes = 16; // AVX-512 with float lanes; AVX2 uses 8, SSE4 and the fallback 4
@@ -108,7 +111,10 @@ struct alignas(64) RayPacket {
 // base + px dx + py dy.
 struct PixelPlanes {
   double base[2][7], dx[2][7], dy[2][7];
-  double hi[3]; // largest index position per axis (n - 1)
+  double lo[3] = {0, 0, 0}; // the box rays are clipped to: [0, n - 1] per axis, or the crop
+  double hi[3];             // (ClipRegion: lo <= hi, both finite)
+  int planeCount = 0;       // clipping planes (x.n + d >= 0 kept), index space
+  double planes[6][4];
 };
 
 // One packet's pixels for the ray set-up, per lane. A lane with a negative limit gets no ray.
@@ -132,6 +138,9 @@ struct alignas(64) RayLanes {
 // Every lane's ray (PixelRays::at with the box clip), and the packet's first sample position,
 // step and sample count on that ray's grid (what renderTilePackets did per lane before).
 void setupPacket(const PixelPlanes& planes, const PacketPixels& pixels, RayLanes& rays, RayPacket& packet);
+// The box and planes of clipToRegion into `planes`; false when the box is empty on some axis
+// (the caller then sets rays up the scalar way, which empties them).
+bool setClipRegion(PixelPlanes& planes, const ClipRegion& region, const int dims[3]);
 
 // The kernels, dispatched to the best SIMD target the CPU has. Each handles all four scalar
 // kinds with trilinear sampling of the bricked copy.

@@ -1,5 +1,5 @@
 // A packet's rays set up in double-precision vectors: PixelRays::at (the near and far points,
-// linear in the pixel, then one divide each), the clip to the volume box (clipToBox) and the
+// linear in the pixel, then one divide each), the clip to the volume box (clipToRegion) and the
 // first sample and sample count of the ray's grid (SampleGrid.h), for every lane at once. The
 // operations and their order are the scalar code's and this file is built without FMA
 // contraction, so every lane gets the scalar code's bits: the scalar path and the tests' oracle
@@ -8,9 +8,11 @@
 #define HWY_TARGET_INCLUDE "core/kernels/RaySetup.cpp"
 #include "hwy/foreach_target.h" // IWYU pragma: keep
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 
+#include "core/Ray.h"
 #include "core/kernels/Packet.h"
 #include "hwy/highway.h"
 
@@ -52,20 +54,32 @@ void SetupPacket(const PixelPlanes& pl, const PacketPixels& in, RayLanes& out, R
       wdir[a] = hn::Mul(dW[a], inv);
       dir[a] = hn::Mul(hn::Sub(index[1][a], index[0][a]), inv);
     }
-    // clipToBox over [0, min(len, limit)].
+    // clipToRegion over [0, min(len, limit)].
     const VD limit = hn::LoadU(dd, in.limit + i);
     VD t0 = zero, t1 = hn::IfThenElse(hn::Lt(limit, len), limit, len);
     MD dead = hn::Not(ok);
     for (int a = 0; a < 3; ++a) {
-      const VD o = index[0][a], d = dir[a], hi = hn::Set(dd, pl.hi[a]);
+      const VD o = index[0][a], d = dir[a], lo = hn::Set(dd, pl.lo[a]), hi = hn::Set(dd, pl.hi[a]);
       dead = hn::Or(dead, hn::Or(hn::IsNaN(o), hn::IsNaN(d)));
       const MD still = hn::Eq(d, zero);
-      dead = hn::Or(dead, hn::And(still, hn::Or(hn::Lt(o, zero), hn::Gt(o, hi))));
-      const VD ta = hn::Div(hn::Sub(zero, o), d), tb = hn::Div(hn::Sub(hi, o), d);
+      dead = hn::Or(dead, hn::And(still, hn::Or(hn::Lt(o, lo), hn::Gt(o, hi))));
+      const VD ta = hn::Div(hn::Sub(lo, o), d), tb = hn::Div(hn::Sub(hi, o), d);
       const MD swap = hn::Gt(ta, tb);
-      const VD lo = hn::IfThenElse(swap, tb, ta), up = hn::IfThenElse(swap, ta, tb);
-      t0 = hn::IfThenElse(hn::AndNot(still, hn::Lt(t0, lo)), lo, t0);
+      const VD first = hn::IfThenElse(swap, tb, ta), up = hn::IfThenElse(swap, ta, tb);
+      t0 = hn::IfThenElse(hn::AndNot(still, hn::Lt(t0, first)), first, t0);
       t1 = hn::IfThenElse(hn::AndNot(still, hn::Lt(up, t1)), up, t1);
+    }
+    for (int p = 0; p < pl.planeCount; ++p) { // clipToRegion's planes: keep x.n + d >= 0
+      const double* q = pl.planes[p];
+      const VD s0 = hn::Add(hn::Add(hn::Add(hn::Mul(hn::Set(dd, q[0]), index[0][0]), hn::Mul(hn::Set(dd, q[1]), index[0][1])),
+                                    hn::Mul(hn::Set(dd, q[2]), index[0][2])), hn::Set(dd, q[3]));
+      const VD rate = hn::Add(hn::Add(hn::Mul(hn::Set(dd, q[0]), dir[0]), hn::Mul(hn::Set(dd, q[1]), dir[1])),
+                              hn::Mul(hn::Set(dd, q[2]), dir[2]));
+      const MD flat = hn::Eq(rate, zero);
+      dead = hn::Or(dead, hn::AndNot(hn::Ge(s0, zero), flat));
+      const VD tp = hn::Div(hn::Neg(s0), rate);
+      t0 = hn::IfThenElse(hn::And(hn::Gt(rate, zero), hn::Lt(t0, tp)), tp, t0);
+      t1 = hn::IfThenElse(hn::And(hn::Lt(rate, zero), hn::Lt(tp, t1)), tp, t1);
     }
     const MD empty = hn::Or(dead, hn::Not(hn::Le(t0, t1)));
     // A ray with no length is PixelRays::at's default Ray (0, -1); a clipped-away one (1, 0).
@@ -112,6 +126,20 @@ namespace voxlab::core::kernels {
 HWY_EXPORT(SetupPacket);
 void setupPacket(const PixelPlanes& planes, const PacketPixels& pixels, RayLanes& rays, RayPacket& packet) {
   HWY_DYNAMIC_DISPATCH(SetupPacket)(planes, pixels, rays, packet);
+}
+
+bool setClipRegion(PixelPlanes& planes, const ClipRegion& region, const int dims[3]) {
+  static_assert(ClipRegion::kMaxPlanes == sizeof planes.planes / sizeof planes.planes[0]);
+  bool ok = true;
+  for (int a = 0; a < 3; ++a) {
+    planes.lo[a] = std::max(0.0, region.lo[a]);
+    planes.hi[a] = std::min(static_cast<double>(dims[a] - 1), region.hi[a]);
+    ok = ok && planes.lo[a] <= planes.hi[a];
+  }
+  planes.planeCount = std::min(region.planeCount, ClipRegion::kMaxPlanes);
+  for (int p = 0; p < planes.planeCount; ++p)
+    for (int c = 0; c < 4; ++c) planes.planes[p][c] = region.planes[p][c];
+  return ok;
 }
 } // namespace voxlab::core::kernels
 #endif
