@@ -2,6 +2,7 @@
 add_library(voxlab_core STATIC
   AnalyticField.cpp
   BrickGrid.cpp
+  ColorSpace.cpp
   GradientVolume.cpp
   Histogram.cpp
   ImageMetrics.cpp
@@ -11,6 +12,7 @@ add_library(voxlab_core STATIC
   ReferenceRender.cpp
   RenderPlan.cpp
   SamplerCeiling.cpp
+  Ssim.cpp
   TransferTable.cpp)
 # The SIMD kernels: one file per mode, each compiled by Highway for every x86 target (SSE4,
 # AVX2, AVX-512 and a portable fallback) and dispatched at run time to the best the CPU has.

@@ -167,6 +167,30 @@ TEST_CASE("Delta E 76 and difference maps", "[core][metrics][lab]") {
   }
 }
 
+TEST_CASE("Every dE figure comes from the one dE76 kernel", "[core][metrics][lab]") {
+  // The per-pixel map, the image comparison's mean and max, and dE between double-precision
+  // Lab colours must agree: one kernel (ColorSpace.h) serves them all.
+  const int w = 37, h = 23, ch = 4;
+  const auto a = randomImage(static_cast<std::size_t>(w * h), ch, 11u);
+  const auto b = randomImage(static_cast<std::size_t>(w * h), ch, 12u);
+  const auto map = differenceMap(a.data(), b.data(), a.size() / ch, ch, 3, DifferenceMode::DeltaE76);
+  const auto full = compareImagesDetailed(a.data(), b.data(), w, h, ch, 3);
+  double sum = 0.0;
+  float mx = 0.0f;
+  for (std::size_t p = 0; p < map.size(); ++p) {
+    const double exact = deltaE76(srgbToLab(a[ch * p], a[ch * p + 1], a[ch * p + 2]),
+                                  srgbToLab(b[ch * p], b[ch * p + 1], b[ch * p + 2]));
+    INFO("pixel " << p);
+    REQUIRE_THAT(map[p], WithinAbs(exact, 2e-3)); // single-precision Lab: within 2e-4 per channel
+    sum += map[p];
+    mx = std::max(mx, map[p]);
+  }
+  CHECK(full.maxDeltaE == static_cast<double>(mx));
+  CHECK_THAT(full.meanDeltaE, WithinAbs(sum / static_cast<double>(map.size()), 1e-9));
+  CHECK(full.meanDeltaE > 10.0); // random colours: far apart on average
+  CHECK_THAT(deltaE76(3.0f, 4.0f, 12.0f), WithinAbs(13.0, 1e-6));
+}
+
 TEST_CASE("Difference heat map endpoints and ramp", "[core][metrics]") {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<float> d = {0.0f, -3.0f, 10.0f, 25.0f, 30.0f, 60.0f, 90.0f, 500.0f, nan};
