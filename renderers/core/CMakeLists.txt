@@ -6,6 +6,7 @@ add_library(voxlab_core STATIC
   GradientVolume.cpp
   Histogram.cpp
   ImageMetrics.cpp
+  Converge.cpp
   Ray.cpp
   RayCaster.cpp
   RayCasterPackets.cpp

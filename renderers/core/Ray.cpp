@@ -61,7 +61,7 @@ bool clipToRegion(Ray& ray, const int dims[3], const ClipRegion& region, double 
 }
 
 Ray pixelRay(const FrameGeometry& g, int px, int py, const int dims[3], double maxDistance) {
-  return subpixelRay(g, px + 0.5, py + 0.5, dims, maxDistance);
+  return subpixelRay(g, px + g.pixelX, py + g.pixelY, dims, maxDistance);
 }
 
 Ray subpixelRay(const FrameGeometry& g, double px, double py, const int dims[3], double maxDistance) {
@@ -89,8 +89,8 @@ PixelRays::PixelRays(const FrameGeometry& g, const int dims[3]) : g_(g) {
   const double* I = g.indexFromWorld.m;
   affine_ = I[12] == 0.0 && I[13] == 0.0 && I[14] == 0.0 && I[15] == 1.0;
   // NDC of pixel (px, py)'s centre: nx = ax + px * bx, ny = ay + py * by.
-  const double bx = 2.0 / g.viewportWidth, ax = 2.0 * (g.originX + 0.5) / g.viewportWidth - 1.0;
-  const double by = 2.0 / g.viewportHeight, ay = 2.0 * (g.originY + 0.5) / g.viewportHeight - 1.0;
+  const double bx = 2.0 / g.viewportWidth, ax = 2.0 * (g.originX + g.pixelX) / g.viewportWidth - 1.0;
+  const double by = 2.0 / g.viewportHeight, ay = 2.0 * (g.originY + g.pixelY) / g.viewportHeight - 1.0;
   const double* M = g.worldFromNdc.m;
   for (Plane* plane : {&near_, &far_}) {
     const double nz = plane == &near_ ? -1.0 : 1.0;

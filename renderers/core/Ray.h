@@ -51,6 +51,9 @@ struct FrameGeometry {
   int originX = 0, originY = 0;              // first rendered pixel within the viewport
   Vec3 worldCenter; // centre of the volume box in world coordinates (the slicer's plane)
   ClipRegion clip;  // cropping and clipping planes; every ray is clipped to it
+  // Where within its pixel each ray passes, in pixels from the pixel's corner: (0.5, 0.5) is
+  // the centre; converging frames move it (sub-pixel jitter).
+  double pixelX = 0.5, pixelY = 0.5;
 };
 
 // The ray through the centre of image pixel (px, py), relative to originX/originY, clipped to

@@ -418,7 +418,7 @@ void RayCaster::renderTile(int x0, int y0, int x1, int y1, std::uint8_t* image, 
     for (int x = x0; x < x1; ++x) {
       const double limit = depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
       Ray ray = bound_ ? st_->rays.at(x, y, limit) : Ray{};
-      if (params_.jitter) ray.sampleOffset = pixelJitter(x + geometry_.originX, y + geometry_.originY);
+      ray.sampleOffset = sampleOffsetAt(x + geometry_.originX, y + geometry_.originY, params_.jitter, params_.sampleShift);
       const Rgba c = castRay(ray);
       checkPixel(c);
       if (stats && ray.hit()) {

@@ -62,6 +62,10 @@ inline void checkPixel([[maybe_unused]] const Rgba& c) {
          c.a <= 1.0f && "a rendered pixel is NaN, infinite or out of range");
 }
 
+// Where pixel (x, y)'s compositing samples sit within their step: the midpoint, or the
+// pixel's jitter, moved by `shift` steps and wrapped into [0, 1).
+inline float sampleOffsetAt(int x, int y, bool jitter, float shift);
+
 // A fixed offset in [0, 1) per viewport pixel (an integer hash), so jittered images do not
 // depend on tiles, threads or packets and do not flicker between identical frames.
 inline float pixelJitter(int x, int y) {
@@ -72,6 +76,12 @@ inline float pixelJitter(int x, int y) {
   h *= 0x297A2D39u;
   h ^= h >> 15;
   return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
+}
+
+inline float sampleOffsetAt(int x, int y, bool jitter, float shift) {
+  float o = (jitter ? pixelJitter(x, y) : 0.5f) + shift;
+  o -= std::floor(o);
+  return o < 1.0f ? o : 0.0f; // floor of a value just below an integer can leave 1
 }
 
 inline std::uint8_t toByte(float v) {

@@ -123,7 +123,7 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
         pixels.px[l] = inside ? x : 0;
         pixels.py[l] = inside ? y : 0;
         pixels.limit[l] = !inside ? -1.0 : depthLimits_ ? depthLimits_[static_cast<std::size_t>(y) * depthStride_ + x] : INFINITY;
-        pixels.offset[l] = params_.jitter && inside ? pixelJitter(x + geometry_.originX, y + geometry_.originY) : 0.5f;
+        pixels.offset[l] = inside ? sampleOffsetAt(x + geometry_.originX, y + geometry_.originY, params_.jitter, params_.sampleShift) : 0.5f;
       }
       if (vectorSetup) {
         kernels::setupPacket(planes, pixels, lanesOut, packet);

@@ -76,6 +76,9 @@ struct RenderParams {
   GradientFilter gradientFilter = GradientFilter::Central;
   bool opacityCorrection = true;
   bool jitter = false;
+  // Moves every pixel's compositing samples by this fraction of the step (modulo one step), on
+  // top of jitter: converging frames average images of several shifts (issue 12 item 4).
+  float sampleShift = 0.0f;
   // Run the SIMD packet kernels where they apply (trilinear, no cutting plane); off: the
   // scalar integrators, which the tests keep as the oracle.
   bool simdKernels = true;
