@@ -36,6 +36,7 @@ struct FrameImage {
   int origin[2] = {0, 0};   // of the rectangle, in rendered pixels
   float depth = -1.0f;      // normalised depth of the volume's nearest point; < 0: none
   int factor = 1;           // display pixels per rendered pixel
+  int converge = 0;         // a converging frame's index (core::convergeOffsets); 0: ordinary
   double renderMs = 0.0;    // what computing it took
   core::RenderStats stats;
   std::string plan;

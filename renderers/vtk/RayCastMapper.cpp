@@ -95,6 +95,7 @@ void RayCastMapper::SetTechnique(const Technique& technique) {
 void RayCastMapper::ReleaseGraphicsResources(vtkWindow* window) {
   this->Job.cancel();
   this->Shown = {};
+  this->AverageKey = 0;
   if (this->Display) this->Display->ReleaseGraphicsResources(window);
 }
 

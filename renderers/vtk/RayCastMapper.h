@@ -18,6 +18,7 @@
 
 #include <vtkVolumeMapper.h>
 
+#include "core/Converge.h"
 #include "core/RayCaster.h"
 #include "vtk/FrameJob.h"
 #include "vtk/Technique.h"
@@ -84,6 +85,17 @@ public:
   std::uint64_t GetShownFrameKey() const { return Shown.key; }
   bool GetShownFrameFull() const { return Shown.full; }
   std::uint64_t FrameKey(vtkRenderer* ren, vtkVolume* vol);
+  // Converging while the camera rests (issue 12 item 4), with async frames only: after the
+  // full frame, the worker renders the same frame again with rays and samples moved
+  // (core::convergeOffsets) and the view shows the average, until `maxFrames` frames or until
+  // the last frame changed the average by less than `threshold` (RMS, 8-bit units). Any new
+  // camera or parameter starts over from its full frame.
+  void SetConverge(bool on, int maxFrames = 64, double threshold = 0.25);
+  bool GetConverge() const { return ConvergeOn; }
+  int GetConvergedFrames() const { return AverageKey != 0 && AverageKey == Shown.key ? Average.frames() : 0; }
+  double GetConvergeSeconds() const { return ConvergeMs / 1000.0; } // all frames of the average
+  double GetConvergeChange() const { return Average.lastChange(); } // of the last one added
+  bool IsConverging() const; // more frames are coming for the shown key
   // Tests: runs on the worker before the first tile of every job.
   void SetFrameJobHookForTesting(FrameJob::Hook hook) { Job.setHookForTesting(std::move(hook)); }
 
@@ -109,8 +121,10 @@ private:
   std::vector<float> DepthLimits(vtkRenderer* ren, const FrameSetup& f) const;
   // Computes a frame now, on this thread, into Shown.
   void RenderNow(vtkRenderer* ren, vtkVolume* vol, bool interactive, std::uint64_t key);
-  void StartFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_t key, bool interactive);
+  void StartFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_t key, bool interactive, int converge = 0);
   void Adopt(FrameImage&& frame); // becomes the shown frame, with its stats and plan
+  void AddConverged(FrameImage&& frame); // into the average the shown frame displays
+  bool WantsConvergeFrame(std::uint64_t key) const;
   void ShowFrame(vtkRenderer* ren, vtkVolume* vol);
 
   void ReadLights(vtkRenderer* ren); // LightScale from the renderer's first light
@@ -131,6 +145,12 @@ private:
   bool AsyncFullFrames = false;
   bool LastRenderInMotion = false; // the last Render() was interactive
   std::function<void()> FrameReady;
+  bool ConvergeOn = false;
+  int ConvergeMax = 64;
+  double ConvergeThreshold = 0.25;
+  core::FrameAverage Average; // of the shown key's full frame and its converging frames
+  std::uint64_t AverageKey = 0;
+  double ConvergeMs = 0.0;
   FrameJob Job; // declared last: destroyed (cancelled and joined) first
   std::string PlanDescription;
   double LastRenderMs = 0.0;

@@ -233,7 +233,13 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
   // camera moves (its frame is the newest the view can show) and is stale once it rests.
   if (this->Job.key() != key && (this->Job.full() || !interactive)) this->Job.cancel();
   FrameImage done;
-  if (this->Job.take(done)) this->Adopt(std::move(done));
+  if (this->Job.take(done)) {
+    if (done.converge > 0) {
+      this->AddConverged(std::move(done));
+    } else {
+      this->Adopt(std::move(done));
+    }
+  }
   const bool released = this->LastRenderInMotion && !interactive; // the camera came to rest
   this->LastRenderInMotion = interactive;
   if (interactive) {
@@ -250,6 +256,7 @@ void RayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol) {
       }
     }
     if (this->Shown.key == key && !this->Shown.full && !this->Job.running()) this->StartFrameJob(ren, vol, key, false);
+    if (this->WantsConvergeFrame(key)) this->StartFrameJob(ren, vol, key, false, this->Average.frames());
   }
   this->ShowFrame(ren, vol);
   this->TimeToDraw = (vtkTimerLog::GetUniversalTime() - start);
@@ -264,6 +271,7 @@ void RayCastMapper::RenderNow(vtkRenderer* ren, vtkVolume* vol, bool interactive
   frame.full = !interactive;
   if (!this->BindInput() || !this->SetupFrame(ren, vol, factor, f)) {
     this->Shown = std::move(frame); // nothing to show for this key
+    this->AverageKey = 0;
     return;
   }
   this->ReadLights(ren);
@@ -316,11 +324,12 @@ void RayCastMapper::RenderNow(vtkRenderer* ren, vtkVolume* vol, bool interactive
   this->Adopt(std::move(frame));
 }
 
-void RayCastMapper::StartFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_t key, bool interactive) {
+void RayCastMapper::StartFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_t key, bool interactive, int converge) {
   const int factor = interactive ? std::max(1, this->TechniqueSettings.interactiveImageFactor) : 1;
   FrameSetup f;
   if (!this->BindInput() || !this->SetupFrame(ren, vol, factor, f)) {
     this->Shown = {};
+    this->AverageKey = 0;
     this->Shown.key = key; // off screen: nothing to show for this key
     this->Shown.full = true;
     return;
@@ -340,6 +349,13 @@ void RayCastMapper::StartFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_
   in.frame.depth = f.depth;
   in.frame.factor = factor;
   in.frame.full = !interactive;
+  in.frame.converge = converge;
+  if (converge > 0) {
+    const core::ConvergeOffsets o = core::convergeOffsets(converge);
+    in.geometry.pixelX = o.pixelX;
+    in.geometry.pixelY = o.pixelY;
+    in.params.sampleShift = o.sampleShift;
+  }
   in.threads = this->TechniqueSettings.threads;
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
   in.keepAlive = input->GetPointData()->GetScalars();
@@ -348,8 +364,43 @@ void RayCastMapper::StartFrameJob(vtkRenderer* ren, vtkVolume* vol, std::uint64_
   this->Job.start(*this->Caster, std::move(in), this->FrameReady);
 }
 
+void RayCastMapper::SetConverge(bool on, int maxFrames, double threshold) {
+  this->ConvergeOn = on;
+  this->ConvergeMax = std::max(1, maxFrames);
+  this->ConvergeThreshold = std::max(0.0, threshold);
+}
+
+bool RayCastMapper::WantsConvergeFrame(std::uint64_t key) const {
+  return this->ConvergeOn && this->AsyncFullFrames && key != 0 && this->Shown.key == key && this->Shown.full &&
+         this->AverageKey == key && !this->Shown.rgba.empty() && !this->Job.running() && !this->Job.hasResult() &&
+         this->Average.frames() < this->ConvergeMax && !(this->Average.lastChange() < this->ConvergeThreshold);
+}
+
+bool RayCastMapper::IsConverging() const {
+  if (!this->ConvergeOn || this->AverageKey == 0 || this->AverageKey != this->Shown.key) return false;
+  return this->Average.frames() < this->ConvergeMax && !(this->Average.lastChange() < this->ConvergeThreshold);
+}
+
+void RayCastMapper::AddConverged(FrameImage&& frame) {
+  FrameImage& s = this->Shown;
+  // Only onto the full frame of the same key and rectangle; anything else is stale.
+  if (frame.key != s.key || !s.full || this->AverageKey != s.key || frame.size[0] != s.size[0] ||
+      frame.size[1] != s.size[1] || frame.origin[0] != s.origin[0] || frame.origin[1] != s.origin[1])
+    return;
+  if (!this->Average.add(frame.rgba.data(), frame.size[0], frame.size[1])) return;
+  this->Average.average(s.rgba.data());
+  this->ConvergeMs += frame.renderMs;
+}
+
 void RayCastMapper::Adopt(FrameImage&& frame) {
   this->Shown = std::move(frame);
+  this->AverageKey = 0;
+  if (this->Shown.full && this->Shown.key != 0 && !this->Shown.rgba.empty()) { // frame 0 of the average
+    this->Average.reset(this->Shown.size[0], this->Shown.size[1]);
+    this->Average.add(this->Shown.rgba.data(), this->Shown.size[0], this->Shown.size[1]);
+    this->AverageKey = this->Shown.key;
+    this->ConvergeMs = this->Shown.renderMs;
+  }
   this->LastStats = this->Shown.stats;
   this->PlanDescription = this->Shown.plan;
   this->DerivedBytes = this->Shown.derivedBytes;

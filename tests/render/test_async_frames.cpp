@@ -241,3 +241,57 @@ TEST_CASE("async full frames: frames while the camera moves are coarse and compu
   async.scene->setTechnique(Side::Left, t);
   CHECK(async.currentKey() != key);
 }
+
+namespace {
+double meanAbsDifference(const RgbImage& a, const RgbImage& b) {
+  REQUIRE(a.pixels.size() == b.pixels.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) sum += std::abs(a.pixels[i] - b.pixels[i]);
+  return sum / static_cast<double>(a.pixels.size());
+}
+} // namespace
+
+TEST_CASE("converging frames: the resting view approaches the reference and restarts on a move",
+          "[render][gl][async][converge]") {
+  Fixture f;
+  TestScene async(f.loaded.volume, f.property, true);
+  async.ours()->SetConverge(true, 12, 0.0); // threshold 0: all 12 frames
+  async.shot();
+  REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+  const RgbImage first = async.shot(); // the full frame: frame 1 of the average
+  CHECK(async.ours()->GetConvergedFrames() == 1);
+  CHECK(async.ours()->IsConverging());
+  RgbImage last = first;
+  for (int i = 0; i < 40 && async.ours()->IsConverging(); ++i) {
+    REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+    last = async.shot();
+  }
+  CHECK(async.ours()->GetConvergedFrames() == 12);
+  CHECK_FALSE(async.ours()->IsConverging());
+  CHECK_FALSE(async.ours()->IsFramePending()); // done: nothing more is computed
+  CHECK(async.ours()->GetConvergeSeconds() > 0.0);
+
+  // The reference of the same camera (3x3 rays per pixel, step / 8), in a scene of its own.
+  TestScene ref(f.loaded.volume, f.syncProperty, false);
+  Technique t;
+  t.mode = core::RenderMode::Composite;
+  t.reference = true;
+  t.referenceSupersample = 3;
+  ref.scene->setTechnique(Side::Left, t);
+  ref.scene->camera()->DeepCopy(async.scene->camera());
+  ref.renderer()->ResetCameraClippingRange();
+  const RgbImage reference = ref.shot();
+  const double before = meanAbsDifference(first, reference), after = meanAbsDifference(last, reference);
+  // Measured: 1.86 for the full frame, 1.72 after 12 frames (8-bit units). Most of what is left
+  // is the reconstruction filter (trilinear here, Catmull-Rom in the reference), which moving
+  // rays and samples cannot change; tests/core/test_converge.cpp shows the sampling part fall
+  // by more than half.
+  INFO("mean abs difference to the reference: full frame " << before << ", 12 frames " << after);
+  CHECK(after < 0.95 * before);
+
+  async.orbit(5.0); // a new camera starts over from its own full frame
+  async.shot();
+  REQUIRE(async.ours()->WaitForFullFrame(kJobTimeoutSeconds));
+  async.shot();
+  CHECK(async.ours()->GetConvergedFrames() == 1);
+}
