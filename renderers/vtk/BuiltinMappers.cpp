@@ -4,6 +4,9 @@
 #include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkSmartVolumeMapper.h>
 
+#include <string>
+
+#include "vtk/GpuMapper.h"
 #include "vtk/RayCastMapper.h"
 #include "vtk/Technique.h"
 
@@ -30,6 +33,21 @@ int configure(vtkVolumeMapper* mapper, const voxlab_technique_v1* c) {
   return applyTechnique(mapper, t, c->input) ? 1 : 0;
 }
 
+// The GPU entry's one setting: 1 renders with VTK 9.1's headlight shading as it ships (ambient
+// coefficient added regardless of the light, a point light at the eye), for comparing with the
+// corrected default (GpuMapper.h). Measured on shaded scenes, see docs/accuracy.md.
+constexpr voxlab_setting_v1 kGpuSettings[] = {
+    {"vtk_headlight", "VTK's own headlight",
+     "1: VTK 9.1's headlight shading unchanged; 0 (default): lit like vtkLight's headlight and the CPU mappers", 0, 0,
+     1}};
+
+int setGpuSetting(vtkVolumeMapper* mapper, const char* key, double value) {
+  auto* gpu = GpuMapper::SafeDownCast(mapper);
+  if (!gpu || std::string(key) != "vtk_headlight") return 0;
+  gpu->SetHeadlightLikeVtkLight(value < 0.5);
+  return 1;
+}
+
 voxlab_mapper_v1 describe(const char* id, const char* label, const char* description, unsigned modes, int cutPlane,
                           vtkVolumeMapper* (*factory)(const voxlab_technique_v1*)) {
   voxlab_mapper_v1 d{};
@@ -54,9 +72,15 @@ const std::vector<const voxlab_mapper_v1*>& builtinMappers() {
       describe(mapper_id::kVoxlab, "VoxLab CPU ray caster",
                "voxlab::RayCastMapper (our CPU ray caster: every course mode, planned per scene)", kEveryMode, 1,
                create<RayCastMapper>);
-  static const voxlab_mapper_v1 gpu =
-      describe(mapper_id::kGpu, "VTK GPU ray cast", "vtkGPUVolumeRayCastMapper (OpenGL; llvmpipe without a GPU)",
-               kProjections | VOXLAB_MODE_BIT(VOXLAB_MODE_ISOSURFACE), 0, create<vtkGPUVolumeRayCastMapper>);
+  static const voxlab_mapper_v1 gpu = [] {
+    voxlab_mapper_v1 d = describe(mapper_id::kGpu, "VTK GPU ray cast",
+                                  "vtkGPUVolumeRayCastMapper (OpenGL; llvmpipe without a GPU), headlight lit as vtkLight's",
+                                  kProjections | VOXLAB_MODE_BIT(VOXLAB_MODE_ISOSURFACE), 0, create<GpuMapper>);
+    d.settings = kGpuSettings;
+    d.setting_count = 1;
+    d.set_setting = setGpuSetting;
+    return d;
+  }();
   static const voxlab_mapper_v1 fixedPoint =
       describe(mapper_id::kFixedPoint, "VTK fixed-point CPU",
                "vtkFixedPointVolumeRayCastMapper (VTK's multi-threaded CPU reference)", kProjections, 0,

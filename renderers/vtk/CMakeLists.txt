@@ -7,6 +7,7 @@ add_library(voxlab_vtk STATIC
   ComparisonScene.cpp
   ImageCapture.cpp
   FrameJob.cpp
+  GpuMapper.cpp
   RayCastMapper.cpp
   RayCastMapperFrame.cpp
   Technique.cpp)
