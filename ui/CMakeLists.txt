@@ -6,6 +6,7 @@ add_library(voxlab_ui STATIC
   ComparisonDockStudy.cpp
   ComparisonImageWidget.cpp
   ComparisonView.cpp
+  ConvergeActions.cpp
   Crosshair3D.cpp
   CutPlaneDock.cpp
   CutPlaneWidget.cpp

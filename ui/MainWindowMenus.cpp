@@ -3,6 +3,7 @@
 
 #include "ComparisonDock.h"
 #include "ComparisonView.h"
+#include "ConvergeActions.h"
 #include "CutPlaneDock.h"
 #include "CutPlaneWidget.h"
 #include "Document.h"
@@ -135,6 +136,7 @@ void MainWindow::buildMenus() {
   });
   shading->setCheckable(true);
   shading->setObjectName("actionShading");
+  addConvergeActions(viewMenu, view_, this);
   connect(document_, &Document::propertyChanged, shading, [this, shading] {
     shading->setChecked(document_->session().sides[0].shading.enabled);
   });

@@ -16,6 +16,8 @@
 #include <vtkVolumeMapper.h>
 #include <vtkVolumeProperty.h>
 
+#include <cstdio>
+
 namespace voxlab {
 
 ComparisonScene::ComparisonScene(vtkRenderWindow* window) : window_(window) {
@@ -161,7 +163,18 @@ void ComparisonScene::setTechnique(Side which, const Technique& technique) {
 }
 
 void ComparisonScene::applyAsync(vtkVolumeMapper* m) {
-  if (auto* ours = RayCastMapper::SafeDownCast(m)) ours->SetAsyncFullFrames(asyncFrames(), frameReady_);
+  if (auto* ours = RayCastMapper::SafeDownCast(m)) {
+    ours->SetAsyncFullFrames(asyncFrames(), frameReady_);
+    ours->SetConverge(converge_, convergeFrames_, convergeThreshold_);
+  }
+}
+
+void ComparisonScene::setConverge(bool on, int maxFrames, double threshold) {
+  converge_ = on;
+  convergeFrames_ = maxFrames;
+  convergeThreshold_ = threshold;
+  for (Side s : {Side::Left, Side::Right})
+    if (auto* ours = RayCastMapper::SafeDownCast(mapper(s))) ours->SetConverge(on, maxFrames, threshold);
 }
 
 void ComparisonScene::setAsyncFrames(std::function<void()> frameReady) {
@@ -221,7 +234,15 @@ bool ComparisonScene::waitForFullFrames(double seconds) {
 
 std::string ComparisonScene::frameStats(Side side) const {
   const auto* ours = RayCastMapper::SafeDownCast(mapper(side));
-  return ours ? ours->GetLastStats().describe() : std::string();
+  if (!ours) return std::string();
+  std::string text = ours->GetLastStats().describe();
+  if (const int n = ours->GetConvergedFrames(); ours->GetConverge() && n > 1) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "; converged %d frames in %.1f s, last change %.2f%s", n, ours->GetConvergeSeconds(),
+                  ours->GetConvergeChange(), ours->IsConverging() ? "" : " (done)");
+    text += buf;
+  }
+  return text;
 }
 
 std::string ComparisonScene::planDescription(Side side) const {

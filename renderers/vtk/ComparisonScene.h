@@ -84,6 +84,9 @@ public:
   // default: the CLI, benches and offscreen renders).
   void setAsyncFrames(std::function<void()> frameReady);
   bool asyncFrames() const { return static_cast<bool>(frameReady_); }
+  // Our sides keep refining while the camera rests (RayCastMapper::SetConverge), with async
+  // frames, for mappers made now and later.
+  void setConverge(bool on, int maxFrames, double threshold);
   // Whether the side computes its full frames off the calling thread (our mapper with async
   // frames); VTK's mappers always render inside VTK's render call.
   bool rendersOffUiThread(Side side) const;
@@ -121,6 +124,9 @@ private:
   vtkSmartPointer<vtkVolumeProperty> property_;
   ViewLayout layout_ = ViewLayout::SideBySide;
   std::function<void()> frameReady_;
+  bool converge_ = false;
+  int convergeFrames_ = 64;
+  double convergeThreshold_ = 0.25;
 };
 
 } // namespace voxlab
