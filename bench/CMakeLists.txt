@@ -14,3 +14,9 @@ add_executable(voxlab_bench_ui_block ui_block_bench.cpp)
 target_link_libraries(voxlab_bench_ui_block PRIVATE voxlab_ui voxlab_app voxlab_warnings)
 vtk_module_autoinit(TARGETS voxlab_bench_ui_block MODULES ${VTK_LIBRARIES})
 set_target_properties(voxlab_bench_ui_block PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# A resting view converging toward the reference (issue 12 item 4).
+add_executable(voxlab_bench_converge converge_bench.cpp)
+target_link_libraries(voxlab_bench_converge PRIVATE voxlab_app voxlab_warnings)
+vtk_module_autoinit(TARGETS voxlab_bench_converge MODULES ${VTK_LIBRARIES})
+set_target_properties(voxlab_bench_converge PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
