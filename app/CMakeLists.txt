@@ -15,6 +15,9 @@ add_library(voxlab_app STATIC
   MemoryBudget.cpp
   NiceTicks.cpp
   GradientHistogram.cpp
+  GreyWindow.cpp
+  FirstSightLooks.cpp
+  LevoyFit.cpp
   OffscreenRender.cpp
   ViewChoice.cpp
   SampleVolumes.cpp

@@ -25,14 +25,24 @@ void Document::rebuild() {
   buildScene(session_, info, setup_);
 }
 
+void Document::adaptToModes(const Session& before, Session& next) {
+  if (!hasVolume()) return;
+  firstSight_.adapt(before, next, volume_.info, [this]() -> const GradientHistogram& { return gradientHistogram(); });
+}
+
 void Document::setSession(const Session& session) {
-  session_ = session;
+  Session next = session;
+  adaptToModes(session_, next);
+  session_ = next;
   rebuild();
   emit propertyChanged();
 }
 
 void Document::setSide(int side, const SideSettings& settings) {
-  session_.side(side) = settings;
+  Session next = session_;
+  next.side(side) = settings;
+  adaptToModes(session_, next);
+  session_ = next;
   rebuild();
   emit propertyChanged();
 }
@@ -64,6 +74,11 @@ void Document::setVolume(LoadedVolume volume, const std::string& presetId) {
     side.front = SideLook{};
     side.back = SideLook{};
   }
+  // The data's default look fits the modes the sides keep; a named preset applies as given.
+  firstSight_.presetApplied(session_, presetId.empty() ? std::nullopt : look.mode);
+  if (presetId.empty()) {
+    firstSight_.adaptLoaded(session_, volume_.info, [this]() -> const GradientHistogram& { return gradientHistogram(); });
+  }
   rebuild();
   emit volumeChanged();
   emit propertyChanged();
@@ -81,6 +96,7 @@ bool Document::applyPreset(const TransferPreset& preset) {
     info.range[1] = 1.0;
   }
   applyPresetToSession(preset, info, session_);
+  firstSight_.presetApplied(session_, preset.mode);
   rebuild();
   emit propertyChanged();
   return true;

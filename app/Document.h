@@ -7,6 +7,7 @@
 
 #include <memory>
 
+#include "FirstSightLooks.h"
 #include "GradientHistogram.h"
 #include "SceneSetup.h"
 #include "Session.h"
@@ -55,11 +56,14 @@ signals:
 
 private:
   void rebuild();
+  // The first-sight defaults for the modes `next` switches on (FirstSightLooks).
+  void adaptToModes(const Session& before, Session& next);
 
   LoadedVolume volume_;
   Session session_;
   SceneSetup setup_;
   std::unique_ptr<GradientHistogram> gradientHistogram_;
+  FirstSightLooks firstSight_;
 };
 
 } // namespace voxlab

@@ -2,6 +2,7 @@
 // Window/level of the slice views, without Qt: the default window of a volume, the change a
 // right-drag makes (as in DICOM viewers: horizontal = width, vertical = level), the named CT
 // windows and when a volume counts as CT (its values are Hounsfield units).
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,21 @@ const std::vector<NamedWindow>& ctWindows();
 constexpr double kLowPercentile = 0.01, kHighPercentile = 0.99;
 WindowLevel defaultWindow(const VolumeInfo& info);
 
-// The value below which `fraction` of the histogram's counts lie, linear within a bin.
-double histogramPercentile(const VolumeInfo& info, double fraction);
+// The value below which `fraction` of the histogram's counts lie, linear within a bin; with
+// `firstBin`, of the counts from that bin on (the bins below it are left out).
+double histogramPercentile(const VolumeInfo& info, double fraction, std::size_t firstBin = 0);
+
+// The window MIP, MinIP and the slicer open with (issue 11, item 3): the file's own window when
+// it has one, else the values between the kProjectionLowPercentile and kProjectionHighPercentile
+// of the voxels that are not background, so that a MIP of a head CT is not white where any
+// bone lies. Background: for CT-like data the bins below kCtAirBelow (air), otherwise the lowest
+// bin when it holds more than kBackgroundShare of the voxels (zero padding around the object).
+// Clamped as clampWindow does; the full range when nothing is left.
+constexpr double kProjectionLowPercentile = 0.01, kProjectionHighPercentile = 0.995;
+constexpr double kBackgroundShare = 0.2;
+WindowLevel projectionWindow(const VolumeInfo& info);
+// The first histogram bin projectionWindow counts (the background's bins lie below it).
+std::size_t firstForegroundBin(const VolumeInfo& info);
 
 // Width at least kMinWidthShare of the data range (never 0) and at most twice the range; level
 // within half a range of the data. lo == hi is treated as a range of 1.
