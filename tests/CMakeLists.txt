@@ -42,6 +42,7 @@ voxlab_test(voxlab_app_tests
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
           render/test_equal_step.cpp render/test_speed_bench.cpp render/test_async_frames.cpp render/test_crop_clip.cpp
+          render/test_gpu_config.cpp
   LIBS voxlab_app LABELS "gl")
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp

@@ -33,18 +33,22 @@ int configure(vtkVolumeMapper* mapper, const voxlab_technique_v1* c) {
   return applyTechnique(mapper, t, c->input) ? 1 : 0;
 }
 
-// The GPU entry's one setting: 1 renders with VTK 9.1's headlight shading as it ships (ambient
-// coefficient added regardless of the light, a point light at the eye), for comparing with the
-// corrected default (GpuMapper.h). Measured on shaded scenes, see docs/accuracy.md.
+// The GPU entry's settings put back VTK 9.1's own headlight shading, one part at a time, for
+// comparing with the corrected default (GpuMapper.h; measured in docs/accuracy.md).
 constexpr voxlab_setting_v1 kGpuSettings[] = {
-    {"vtk_headlight", "VTK's own headlight",
-     "1: VTK 9.1's headlight shading unchanged; 0 (default): lit like vtkLight's headlight and the CPU mappers", 0, 0,
-     1}};
+    {"vtk_ambient", "VTK's ambient term",
+     "1: add the ambient coefficient regardless of the headlight's (black) ambient colour, as VTK 9.1's shader does", 0,
+     0, 1},
+    {"vtk_point_light", "VTK's point headlight",
+     "1: light from the eye point (direction per pixel), as VTK 9.1's shader does; 0: along the camera axis", 0, 0, 1}};
 
 int setGpuSetting(vtkVolumeMapper* mapper, const char* key, double value) {
   auto* gpu = GpuMapper::SafeDownCast(mapper);
-  if (!gpu || std::string(key) != "vtk_headlight") return 0;
-  gpu->SetHeadlightLikeVtkLight(value < 0.5);
+  if (!gpu) return 0;
+  const std::string k = key;
+  if (k == "vtk_ambient") gpu->SetAmbientFromLight(value < 0.5);
+  else if (k == "vtk_point_light") gpu->SetDirectionalHeadlight(value < 0.5);
+  else return 0;
   return 1;
 }
 
@@ -77,7 +81,7 @@ const std::vector<const voxlab_mapper_v1*>& builtinMappers() {
                                   "vtkGPUVolumeRayCastMapper (OpenGL; llvmpipe without a GPU), headlight lit as vtkLight's",
                                   kProjections | VOXLAB_MODE_BIT(VOXLAB_MODE_ISOSURFACE), 0, create<GpuMapper>);
     d.settings = kGpuSettings;
-    d.setting_count = 1;
+    d.setting_count = 2;
     d.set_setting = setGpuSetting;
     return d;
   }();

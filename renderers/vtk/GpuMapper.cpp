@@ -29,10 +29,17 @@ constexpr Replacement kReplacements[] = {
 
 GpuMapper::~GpuMapper() { this->Unpatch(); }
 
-void GpuMapper::SetHeadlightLikeVtkLight(bool on) {
-  if (on == this->LikeVtkLight) return;
-  this->LikeVtkLight = on;
-  this->Unpatch(); // the next frame patches again if on
+void GpuMapper::SetAmbientFromLight(bool on) {
+  if (on == this->AmbientFromLight) return;
+  this->AmbientFromLight = on;
+  this->Unpatch(); // the next frame patches with the new set
+  this->Modified();
+}
+
+void GpuMapper::SetDirectionalHeadlight(bool on) {
+  if (on == this->DirectionalHeadlight) return;
+  this->DirectionalHeadlight = on;
+  this->Unpatch();
   this->Modified();
 }
 
@@ -42,7 +49,10 @@ void GpuMapper::Patch(vtkVolume* vol) {
   auto* sp = vtkOpenGLShaderProperty::SafeDownCast(vol->GetShaderProperty());
   if (!sp) return;
   // replaceFirst = false: applied after VTK's own substitutions, on the composed source.
-  for (const Replacement& r : kReplacements) sp->AddFragmentShaderReplacement(r.original, false, r.replacement, false);
+  const bool wanted[2] = {this->AmbientFromLight, this->DirectionalHeadlight};
+  for (int i = 0; i < 2; ++i) {
+    if (wanted[i]) sp->AddFragmentShaderReplacement(kReplacements[i].original, false, kReplacements[i].replacement, false);
+  }
   this->Patched = vol;
 }
 
@@ -58,7 +68,7 @@ void GpuMapper::Unpatch() {
 }
 
 void GpuMapper::GPURender(vtkRenderer* ren, vtkVolume* vol) {
-  if (this->LikeVtkLight && vol) {
+  if (vol && (this->AmbientFromLight || this->DirectionalHeadlight)) {
     this->Patch(vol);
   } else {
     this->Unpatch();

@@ -26,10 +26,12 @@ public:
   static GpuMapper* New();
   vtkTypeMacro(GpuMapper, vtkOpenGLGPUVolumeRayCastMapper);
 
-  // True (default): the two corrections above. False: VTK 9.1's shader as it ships (the
-  // catalogue's setting "vtk-headlight" = 1).
-  void SetHeadlightLikeVtkLight(bool on);
-  bool GetHeadlightLikeVtkLight() const { return this->LikeVtkLight; }
+  // Each correction on its own (the catalogue's settings vtk_ambient and vtk_point_light set
+  // them to VTK's own behaviour): true (default) corrects, false renders as VTK 9.1 ships.
+  void SetAmbientFromLight(bool on);
+  bool GetAmbientFromLight() const { return this->AmbientFromLight; }
+  void SetDirectionalHeadlight(bool on);
+  bool GetDirectionalHeadlight() const { return this->DirectionalHeadlight; }
 
 protected:
   GpuMapper() = default;
@@ -42,7 +44,8 @@ private:
   void Patch(vtkVolume* vol);
   void Unpatch();
 
-  bool LikeVtkLight = true;
+  bool AmbientFromLight = true;
+  bool DirectionalHeadlight = true;
   vtkWeakPointer<vtkVolume> Patched; // the volume whose shader property holds our replacements
 };
 
