@@ -20,3 +20,8 @@ add_executable(voxlab_bench_converge converge_bench.cpp)
 target_link_libraries(voxlab_bench_converge PRIVATE voxlab_app voxlab_warnings)
 vtk_module_autoinit(TARGETS voxlab_bench_converge MODULES ${VTK_LIBRARIES})
 set_target_properties(voxlab_bench_converge PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The normal estimators' angular error on analytic fields (issue 12 item 3).
+add_executable(voxlab_bench_normals normal_bench.cpp)
+target_link_libraries(voxlab_bench_normals PRIVATE voxlab_core voxlab_warnings)
+set_target_properties(voxlab_bench_normals PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -7,6 +7,7 @@ add_library(voxlab_core STATIC
   Histogram.cpp
   ImageMetrics.cpp
   Converge.cpp
+  NormalError.cpp
   Ray.cpp
   RayCaster.cpp
   RayCasterPackets.cpp
