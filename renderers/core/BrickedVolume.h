@@ -124,6 +124,16 @@ template <typename T> struct BrickedSampler {
   [[gnu::always_inline]] inline float operator()(double x, double y, double z) const {
     return value(locate(x, y, z));
   }
+  // The gradient of value() at the cell's fractions (GradientFilter::FilterDerivative).
+  Gradient derivative(const Cell& c) const {
+    constexpr int dy = BrickedVolume<T>::kEdge, dz = dy * dy;
+    const T* p = b->cell(c.i, c.j, c.k);
+    const float k[8] = {static_cast<float>(p[0]),       static_cast<float>(p[1]),
+                        static_cast<float>(p[dy]),      static_cast<float>(p[dy + 1]),
+                        static_cast<float>(p[dz]),      static_cast<float>(p[dz + 1]),
+                        static_cast<float>(p[dz + dy]), static_cast<float>(p[dz + dy + 1])};
+    return trilinearDerivative(k, c.fx, c.fy, c.fz);
+  }
   [[gnu::always_inline]] inline float value(const Cell& c) const {
     constexpr int dy = BrickedVolume<T>::kEdge, dz = dy * dy;
     const T* p = b->cell(c.i, c.j, c.k);

@@ -34,6 +34,23 @@ template <CubicKernel K> inline void cubicWeights(float t, float w[4]) {
   }
 }
 
+// The weights' derivatives with respect to t, for the filter's exact gradient.
+template <CubicKernel K> inline void cubicWeightDerivatives(float t, float d[4]) {
+  const float t2 = t * t;
+  if constexpr (K == CubicKernel::BSpline) {
+    const float s = 1.0f - t;
+    d[0] = -0.5f * s * s;
+    d[1] = 1.5f * t2 - 2.0f * t;
+    d[2] = -1.5f * t2 + t + 0.5f;
+    d[3] = 0.5f * t2;
+  } else {
+    d[0] = 0.5f * (-3.0f * t2 + 4.0f * t - 1.0f);
+    d[1] = 0.5f * (9.0f * t2 - 10.0f * t);
+    d[2] = 0.5f * (-9.0f * t2 + 8.0f * t + 1.0f);
+    d[3] = 0.5f * (3.0f * t2 - 2.0f * t);
+  }
+}
+
 template <typename T, CubicKernel K> struct CubicSampler {
   using Scalar = T;
   static constexpr bool kMayBeNaN = std::is_floating_point_v<T>;
@@ -71,6 +88,33 @@ template <typename T, CubicKernel K> struct CubicSampler {
       sum += wz[z] * plane;
     }
     return sum;
+  }
+  // The gradient of value() at the cell's fractions (GradientFilter::FilterDerivative).
+  Gradient derivative(const Cell& c) const {
+    float wx[4], wy[4], wz[4], dx[4], dy[4], dz[4];
+    cubicWeights<K>(c.fx, wx);
+    cubicWeights<K>(c.fy, wy);
+    cubicWeights<K>(c.fz, wz);
+    cubicWeightDerivatives<K>(c.fx, dx);
+    cubicWeightDerivatives<K>(c.fy, dy);
+    cubicWeightDerivatives<K>(c.fz, dz);
+    Gradient g;
+    for (int z = 0; z < 4; ++z) {
+      const int iz = clampIndex(c.k - 1 + z, v.nz);
+      for (int y = 0; y < 4; ++y) {
+        const T* row = v.data + v.offset(0, clampIndex(c.j - 1 + y, v.ny), iz);
+        float line = 0.0f, lineD = 0.0f;
+        for (int x = 0; x < 4; ++x) {
+          const float s = static_cast<float>(row[clampIndex(c.i - 1 + x, v.nx)]);
+          line += wx[x] * s;
+          lineD += dx[x] * s;
+        }
+        g.x += lineD * wy[y] * wz[z];
+        g.y += line * dy[y] * wz[z];
+        g.z += line * wy[y] * dz[z];
+      }
+    }
+    return g;
   }
 
 private:

@@ -22,10 +22,6 @@
 
 namespace voxlab::core {
 
-struct Gradient {
-  float x = 0, y = 0, z = 0;
-};
-
 class GradientVolume {
 public:
   static constexpr int kShift = BrickedVolume<std::uint8_t>::kShift; // the same bricks

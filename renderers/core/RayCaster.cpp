@@ -237,7 +237,8 @@ void RayCaster::prepareSide(bool back) {
     mix(&levoyBoundBuilds_, sizeof levoyBoundBuilds_);
   }
   // Only the packet kernels read the micro level (no cut plane, trilinear, SIMD on).
-  const bool packets = !plan_.cutPlane && params_.simdKernels && params_.interpolation == Interpolation::Trilinear;
+  const bool packets = !plan_.cutPlane && params_.simdKernels && params_.interpolation == Interpolation::Trilinear &&
+                       params_.gradientFilter != GradientFilter::FilterDerivative;
   mix(&packets, sizeof packets);
   if (key == ctx.visibilityKey && !ctx.visible.empty()) return;
   ctx.visibilityKey = key;
@@ -300,13 +301,16 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   geometry_ = geometry;
   plan_ = makePlan(params_);
   if (!bound_) return;
-  if (plan_.gradientVolume && gradientsValid_ && st_->gradients.filter() != params_.gradientFilter) {
+  // The filter's derivative still keeps a central-difference volume: Levoy's largest gradient
+  // and the empty-space bounds come from it.
+  const GradientFilter stored = params_.gradientFilter == GradientFilter::Sobel ? GradientFilter::Sobel : GradientFilter::Central;
+  if (plan_.gradientVolume && gradientsValid_ && st_->gradients.filter() != stored) {
     gradientsValid_ = false; // another estimator asked for
   }
   if (plan_.gradientVolume && !gradientsValid_) {
     levoyMaxValid_ = false;
     st_->gradientBoundsValid = false;
-    bound_->buildGradients(st_->gradients, params_.gradientFilter);
+    bound_->buildGradients(st_->gradients, stored);
     gradientsValid_ = true;
     ++gradientBuilds_;
   }
@@ -327,6 +331,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   st_->frame.step = params_.step;
   st_->frame.unitDistance = params_.unitDistance;
   st_->frame.opacityCorrection = params_.opacityCorrection;
+  st_->frame.filterDerivative = params_.gradientFilter == GradientFilter::FilterDerivative;
   for (int i = 0; i < 3; ++i) st_->frame.dims[i] = bound_->dims[i];
   // The slicer's plane: through the volume centre, facing the camera along the centre ray.
   const Ray centre = pixelRay(geometry, geometry.viewportWidth / 2 - geometry.originX,

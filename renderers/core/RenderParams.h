@@ -14,14 +14,17 @@ enum class RenderMode { Slicer, Mip, MinIp, Composite, Isosurface, Levoy };
 enum class Interpolation { Nearest, Trilinear, CubicBSpline, CatmullRom };
 // Gradient estimators for shading and Levoy's weighting: central differences (Levoy 1988) or
 // central differences of the volume smoothed by [1 2 1]/4 across the other two axes (the 3D
-// Sobel operator, normalised to the same units), which suppresses noise at a cost in detail.
-enum class GradientFilter { Central, Sobel };
+// Sobel operator, normalised to the same units), which suppresses noise at a cost in detail;
+// or the exact gradient of the reconstruction filter in use at the sample (trilinear's from the
+// cell's 8 voxels, the cubic filters' from their 64; nearest falls back to central
+// differences), computed per sample on the scalar path (issue 12 item 3).
+enum class GradientFilter { Central, Sobel, FilterDerivative };
 
 const char* modeName(RenderMode mode);                     // "composite"
 bool parseMode(const std::string& name, RenderMode& mode); // accepts the names above
 const char* interpolationName(Interpolation i);            // "nearest", "linear", "bspline", "catmull-rom"
 bool parseInterpolation(const std::string& name, Interpolation& i);
-const char* gradientFilterName(GradientFilter g);          // "central", "sobel"
+const char* gradientFilterName(GradientFilter g);          // "central", "sobel", "derivative"
 bool parseGradientFilter(const std::string& name, GradientFilter& g);
 
 struct Lighting {

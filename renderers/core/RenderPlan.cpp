@@ -48,12 +48,18 @@ bool parseInterpolation(const std::string& name, Interpolation& i) {
   return false;
 }
 
-const char* gradientFilterName(GradientFilter g) { return g == GradientFilter::Sobel ? "sobel" : "central"; }
+const char* gradientFilterName(GradientFilter g) {
+  return g == GradientFilter::Sobel ? "sobel" : g == GradientFilter::FilterDerivative ? "derivative" : "central";
+}
 
 bool parseGradientFilter(const std::string& name, GradientFilter& g) {
-  if (name != "central" && name != "sobel") return false;
-  g = name == "sobel" ? GradientFilter::Sobel : GradientFilter::Central;
-  return true;
+  for (GradientFilter f : {GradientFilter::Central, GradientFilter::Sobel, GradientFilter::FilterDerivative}) {
+    if (name == gradientFilterName(f)) {
+      g = f;
+      return true;
+    }
+  }
+  return false;
 }
 
 bool modeCanShade(RenderMode mode) {
@@ -109,7 +115,9 @@ std::string RenderPlan::describe() const {
     o << "cutting plane: off, no plane test\n";
   }
   o << "gradient volume: "
-    << (gradientVolume ? (gradientFilter == GradientFilter::Sobel ? "built (Sobel)" : "built (central differences)")
+    << (gradientVolume ? (gradientFilter == GradientFilter::Sobel              ? "built (Sobel)"
+                          : gradientFilter == GradientFilter::FilterDerivative ? "built (central differences, for bounds; normals from the reconstruction filter's derivative per sample)"
+                                                                               : "built (central differences)")
                        : "not built")
     << "\n"
     << "min/max bricks: " << (brickGrid ? "built" : "not built") << "\n"

@@ -23,6 +23,20 @@ namespace voxlab::core {
   f = n > 1 ? static_cast<float>(p - i) : 0.0f;
 }
 
+// A gradient in index units (value change per voxel step).
+struct Gradient {
+  float x = 0, y = 0, z = 0;
+};
+
+// The exact gradient of trilinear interpolation within a cell from its corners c[x + 2y + 4z]:
+// per axis, the corner differences along it, interpolated across the other two.
+[[gnu::always_inline]] inline Gradient trilinearDerivative(const float c[8], float fx, float fy, float fz) {
+  auto l = [](float a, float b, float t) { return a + t * (b - a); };
+  return {l(l(c[1] - c[0], c[3] - c[2], fy), l(c[5] - c[4], c[7] - c[6], fy), fz),
+          l(l(c[2] - c[0], c[3] - c[1], fx), l(c[6] - c[4], c[7] - c[5], fx), fz),
+          l(l(c[4] - c[0], c[5] - c[1], fx), l(c[6] - c[2], c[7] - c[3], fx), fy)};
+}
+
 // Where a position falls: the cell's first voxel and the fractions within it. Integrators
 // locate once per sample and reuse the cell for the value, the gradient and the brick test.
 struct Cell {
@@ -104,6 +118,15 @@ template <typename T> struct TrilinearSampler {
     const float c01 = c001 + fx * (c101 - c001), c11 = c011 + fx * (c111 - c011);
     const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
     return c0 + fz * (c1 - c0);
+  }
+  // The gradient of value() at the cell's fractions (GradientFilter::FilterDerivative).
+  Gradient derivative(const Cell& c) const {
+    const T* p = v.data + v.offset(c.i, c.j, c.k);
+    const float k[8] = {static_cast<float>(p[0]),       static_cast<float>(p[dx]),
+                        static_cast<float>(p[dy]),      static_cast<float>(p[dy + dx]),
+                        static_cast<float>(p[dz]),      static_cast<float>(p[dz + dx]),
+                        static_cast<float>(p[dz + dy]), static_cast<float>(p[dz + dy + dx])};
+    return trilinearDerivative(k, c.fx, c.fy, c.fz);
   }
 };
 

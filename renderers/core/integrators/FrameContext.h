@@ -40,6 +40,7 @@ struct FrameContext {
   double step = 1.0;
   double unitDistance = 1.0;
   bool opacityCorrection = true;
+  bool filterDerivative = false; // normals from the sampler's own derivative (GradientFilter)
   // Towards the light: VTK's default light is a directional headlight, so one direction for
   // the frame, the camera axis reversed (the view direction is taken as the same, H = L).
   float toLight[3] = {0, 0, 1};
@@ -84,21 +85,22 @@ using SegmentFn = void (*)(const void* sampler, const FrameContext&, const SideC
 namespace detail {
 
 // Trilinearly interpolated gradients for every filter but nearest (the cubic filters too: the
-// accuracy study varies the gradient estimator separately).
+// accuracy study varies the gradient estimator separately), or the sampler's own derivative.
 template <class S>
-[[gnu::always_inline]] inline Gradient gradientAt(const GradientVolume& g, const S&, const Cell& c) {
-  return g.sampleCell(c);
+[[gnu::always_inline]] inline Gradient gradientAt(const FrameContext& f, const S& s, const Cell& c) {
+  if (f.filterDerivative) return s.derivative(c);
+  return f.gradients->sampleCell(c);
 }
 template <typename T>
-[[gnu::always_inline]] inline Gradient gradientAt(const GradientVolume& g, const NearestSampler<T>&, const Cell& c) {
-  return g.at(c.i, c.j, c.k);
+[[gnu::always_inline]] inline Gradient gradientAt(const FrameContext& f, const NearestSampler<T>&, const Cell& c) {
+  return f.gradients->at(c.i, c.j, c.k); // no derivative: central differences at the voxel
 }
 
 template <class S, bool Shade>
 [[gnu::always_inline]] inline Rgb shaded(const S& s, const FrameContext& f, const SideContext& sc,
                                          const Ray& ray, const Cell& cell, Rgb c) {
   if constexpr (Shade) {
-    const Gradient gi = gradientAt(*f.gradients, s, cell);
+    const Gradient gi = gradientAt(f, s, cell);
     const float* m = f.normalFromIndexF;
     const float n[3] = {m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, m[3] * gi.x + m[4] * gi.y + m[5] * gi.z,
                         m[6] * gi.x + m[7] * gi.y + m[8] * gi.z};
@@ -111,7 +113,7 @@ template <class S, bool Shade>
 }
 
 template <class S> float worldGradient(const S& s, const FrameContext& f, const Cell& cell) {
-  const Gradient gi = gradientAt(*f.gradients, s, cell);
+  const Gradient gi = gradientAt(f, s, cell);
   const float* m = f.normalFromIndexF;
   const float x = m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, y = m[3] * gi.x + m[4] * gi.y + m[5] * gi.z;
   const float z = m[6] * gi.x + m[7] * gi.y + m[8] * gi.z;
