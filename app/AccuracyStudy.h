@@ -4,6 +4,8 @@
 // the same camera, transfer function and image size, and measures each image's error against
 // the reference and its median frame time. Writes a CSV and a JSON table and one PNG plot of
 // error against time per data set and mode, with the Pareto front marked.
+// Split by concept: AccuracyVariants.h (what is timed), this file (the study of one scene and
+// the command), AccuracyReport.h (the tables and plots), Cli.h (the arguments).
 #include <functional>
 #include <limits>
 #include <string>
@@ -59,13 +61,9 @@ std::vector<AccuracyPoint> studyScene(const LoadedVolume& volume, vtkVolumePrope
                                       const StudyProgress& progress, vtkRenderWindow* window,
                                       std::string& error, double* referenceMs = nullptr);
 
-// The points as the command's CSV table, header included.
-std::string accuracyCsv(const std::vector<AccuracyPoint>& points);
-bool writeAccuracyCsv(const std::vector<AccuracyPoint>& points, const std::string& path, std::string& error);
-
-// The command: returns the exit code. Needs a display (the caller re-executes under Xvfb) and
-// a QGuiApplication for the plots (the caller makes one).
+// The command: parses its arguments (parseAccuracyArgs, Cli.h), studies every input and mode
+// and writes the report (AccuracyReport.h); returns the exit code. Needs a display (the caller
+// re-executes under Xvfb) and a QGuiApplication for the plots (the caller makes one).
 int runAccuracyBench(const std::vector<std::string>& args);
-std::string accuracyUsage();
 
 } // namespace voxlab

@@ -4,7 +4,9 @@ add_subdirectory(io)
 # Core (signals, JSON, resources, a worker thread) but no widgets.
 add_library(voxlab_app STATIC
   AccuracyPlot.cpp
+  AccuracyReport.cpp
   AccuracyStudy.cpp
+  AccuracyVariants.cpp
   AsyncLoader.cpp
   Autosave.cpp
   Cli.cpp

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "AccuracyStudy.h"
 #include "OffscreenRender.h"
 #include "VolumeLoader.h"
 #include "core/RenderParams.h"
@@ -71,9 +72,21 @@ struct RenderArgs {
        interactiveGiven = false;
   int shade = -1; // -1: as the preset says
   std::vector<double> cutPlane;
+  double slab = 0; // --slab: thickness around the cut plane; 0: none
 };
 // "" when the arguments are valid, else the message.
 std::string parseRenderArgs(const std::vector<std::string>& args, RenderArgs& out);
+
+// `bench accuracy`'s arguments (runAccuracyBench in AccuracyStudy.cpp runs them).
+struct AccuracyArgs {
+  std::vector<std::string> inputs; // empty: generated:marschner-lobb:64 and the default sample
+  std::vector<std::string> modes{"composite", "iso"};
+  StudyOptions study; // --size, --frames, --ref-supersample, --ref-step-scale, --quick
+  bool shade = true;  // shaded composite and iso, so the gradient knobs matter
+  std::string out = "accuracy-results";
+};
+// "" when the arguments are valid, else the message.
+std::string parseAccuracyArgs(const std::vector<std::string>& args, AccuracyArgs& out);
 
 int runInfoCommand(const std::vector<std::string>& args);
 int runRenderCommand(const std::vector<std::string>& args);
@@ -81,5 +94,6 @@ std::string usageText();  // `voxlab --help`: the viewer, every subcommand, mapp
 std::string viewerUsage();
 std::string infoUsage();
 std::string renderUsage();
+std::string accuracyUsage();
 
 } // namespace voxlab

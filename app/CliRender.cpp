@@ -10,6 +10,7 @@
 #include "VolumeLoader.h"
 #include "vtk/MapperCatalog.h"
 
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkTimerLog.h>
 #include <vtkVolumeProperty.h>
@@ -92,14 +93,16 @@ std::string renderUsage() {
          "  [--size WxH] [--azimuth DEG] [--elevation DEG] [--zoom F] [--frames N] [--series K]\n"
          "  [--mode MODE] [--right-mode MODE] [--iso V] [--shade|--no-shade] [--no-labels]\n"
          "  [--interpolation nearest|linear] [--step S] [--no-interactive]\n"
-         "  [--cut-plane NX,NY,NZ[,OFFSET]] [--back-mode MODE] [--print-plan] [--stats]\n"
+         "  [--cut-plane NX,NY,NZ[,OFFSET]] [--back-mode MODE] [--crop X0,X1,Y0,Y1,Z0,Z1]\n"
+         "  [--print-plan] [--stats]\n"
          "usage: voxlab render --session FILE.json --out FILE.png [--size WxH]\n"
          "  renders a saved session (File > Save Session) as the window showed it\n"
          "  [--setting KEY=VALUE]   a setting of --mapper's (voxlab mappers lists them)\n"
          "MODE: what each mapper renders (others render its fallback):\n" + mapperModesText() +
          "The cut plane passes through the volume centre, moved OFFSET world units along its\n"
          "normal; the normal's side keeps --mode. FILE may also be generated:FIELD[:N] with FIELD one\n"
-         "of marschner-lobb, ramp, sphere.\n"
+         "of marschner-lobb, ramp, sphere. --crop renders both sides only inside the box, in the\n"
+         "data's coordinates (voxlab info prints origin and spacing; the window's View > Crop Box).\n"
          "mappers: " + mapperIdList() + "\n";
 }
 
@@ -158,6 +161,15 @@ std::string parseRenderArgs(const std::vector<std::string>& args, RenderArgs& ou
       const std::vector<double>& p = out.cutPlane;
       if (!cli::parseNumbers(*v, out.cutPlane) || (p.size() != 3 && p.size() != 4) || (p[0] == 0 && p[1] == 0 && p[2] == 0)) {
         error = "--cut-plane needs NX,NY,NZ[,OFFSET] with a non-zero normal, got '" + *v + "'";
+      }
+    } else if (f == "--crop" && (v = a.value(f))) {
+      std::vector<double> c;
+      const bool numbers = cli::parseNumbers(*v, c) && c.size() == 6;
+      if (!numbers || !(c[0] < c[1] && c[2] < c[3] && c[4] < c[5])) {
+        error = "--crop needs X0,X1,Y0,Y1,Z0,Z1 in data coordinates with each minimum below its maximum, got '" + *v + "'";
+      } else {
+        left.cropping = true;
+        std::copy(c.begin(), c.end(), left.croppingPlanes);
       }
     } else if (a.error.empty()) error = "unknown option '" + f + "' (voxlab render --help lists them)";
     if (!a.error.empty()) return a.error;
@@ -224,6 +236,18 @@ int runRenderCommand(const std::vector<std::string>& args) {
   if (!loaded.ok) return fail(loaded.error);
   const double loadMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
   const LoadedVolume& vol = loaded.volume;
+  if (left.cropping) {
+    double b[6];
+    vol.image->GetBounds(b);
+    const double* c = left.croppingPlanes;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (c[2 * axis + 1] < b[2 * axis] || c[2 * axis] > b[2 * axis + 1]) {
+        char bounds[160];
+        std::snprintf(bounds, sizeof bounds, "%g,%g,%g,%g,%g,%g", b[0], b[1], b[2], b[3], b[4], b[5]);
+        return fail("--crop misses the volume along " + std::string(1, "xyz"[axis]) + ": its bounds are " + bounds);
+      }
+    }
+  }
   const TransferPreset& tf = chosen ? *chosen : defaultPresetFor(vol.info.modality, vol.info.range[0]);
   // A named preset's technique applies where the command line does not say otherwise.
   bool rightModeGiven = a.rightModeGiven;

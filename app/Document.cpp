@@ -6,6 +6,8 @@
 #include <vtkImageData.h>
 #include <vtkVolumeProperty.h>
 
+#include <algorithm>
+
 namespace voxlab {
 
 Document::Document(QObject* parent) : QObject(parent) {
@@ -79,6 +81,7 @@ void Document::setVolume(LoadedVolume volume, const std::string& presetId) {
   if (presetId.empty()) {
     firstSight_.adaptLoaded(session_, volume_.info, [this]() -> const GradientHistogram& { return gradientHistogram(); });
   }
+  fitCrop(session_);
   rebuild();
   emit volumeChanged();
   emit propertyChanged();
@@ -100,6 +103,22 @@ bool Document::applyPreset(const TransferPreset& preset) {
   rebuild();
   emit propertyChanged();
   return true;
+}
+
+void Document::volumeBounds(double bounds[6]) const {
+  std::fill(bounds, bounds + 6, 0.0);
+  if (hasVolume()) volume_.image->GetBounds(bounds);
+}
+
+bool Document::fitCrop(Session& session) {
+  cropWasReset_ = false;
+  if (!hasVolume()) return false;
+  double b[6];
+  volumeBounds(b);
+  if (session.crop.fits(b)) return false;
+  session.crop.reset(b);
+  cropWasReset_ = session.crop.enabled;
+  return cropWasReset_;
 }
 
 const GradientHistogram& Document::gradientHistogram() {

@@ -47,6 +47,13 @@ public:
   bool applyPreset(const std::string& presetId);
   bool applyPreset(const TransferPreset& preset);
 
+  // The crop box (Session::crop) against the open volume: `session`'s box is reset to the
+  // volume's bounds unless it fits them; true (and cropWasReset() true until the next call) when
+  // a box that was on had to be reset. A new volume keeps the box only when it fits.
+  bool fitCrop(Session& session);
+  bool cropWasReset() const { return cropWasReset_; }
+  void volumeBounds(double bounds[6]) const; // world coordinates; zeros without a volume
+
   // Value x gradient-magnitude histogram of the volume, computed on first use.
   const GradientHistogram& gradientHistogram();
 
@@ -63,6 +70,7 @@ private:
   Session session_;
   SceneSetup setup_;
   std::unique_ptr<GradientHistogram> gradientHistogram_;
+  bool cropWasReset_ = false;
   FirstSightLooks firstSight_;
 };
 

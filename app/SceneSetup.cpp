@@ -42,6 +42,8 @@ void buildScene(const Session& session, const VolumeInfo& info, SceneSetup& setu
     t.interactiveStepFactor = s.interactiveStepFactor;
     t.threads = s.threads;
     t.cutPlane = session.plane.enabled;
+    t.cropping = session.crop.enabled;
+    std::copy(session.crop.bounds, session.crop.bounds + 6, t.croppingPlanes);
     for (int a = 0; a < 3; ++a) {
       const double centre = info.origin[a] + 0.5 * (info.dims[a] - 1) * info.spacing[a];
       t.planeNormal[a] = session.plane.normal[a];

@@ -137,6 +137,26 @@ struct Reader {
     l.levoyOpacity = static_cast<float>(opacity);
     return true;
   }
+  bool crop(const QJsonValue& v, CropBox& c) {
+    if (!v.isObject()) return fail("crop", "must be an object");
+    const QJsonObject o = v.toObject();
+    const QJsonValue enabled = o.value("enabled");
+    if (!enabled.isUndefined() && !enabled.isBool()) return fail("crop.enabled", "must be true or false");
+    c.enabled = enabled.toBool(false);
+    const QJsonArray b = o.value("bounds").toArray();
+    const QString shape = "must be [xmin, xmax, ymin, ymax, zmin, zmax] with each min at most its max";
+    if (!o.contains("bounds")) return !c.enabled || fail("crop.bounds", "is missing");
+    if (b.size() != 6) return fail("crop.bounds", shape);
+    for (int i = 0; i < 6; ++i) {
+      if (!b[i].isDouble() || !std::isfinite(b[i].toDouble())) return fail("crop.bounds", shape);
+      if (std::abs(b[i].toDouble()) > kMaxCoordinate) return fail("crop.bounds", QString("must hold values within +-%1").arg(kMaxCoordinate));
+      c.bounds[i] = b[i].toDouble();
+    }
+    for (int a = 0; a < 3; ++a) {
+      if (c.bounds[2 * a] > c.bounds[2 * a + 1]) return fail("crop.bounds", shape);
+    }
+    return true;
+  }
   bool side(const QJsonValue& v, const QString& where, SideSettings& s) {
     if (!v.isObject()) return fail(where, "must be an object");
     const QJsonObject o = v.toObject();
@@ -193,7 +213,10 @@ QJsonObject sessionToJson(const Session& s) {
                 {"sides", QJsonArray{sideJson(s.sides[0]), sideJson(s.sides[1])}},
                 {"transferFunctions", transfers},
                 {"plane", QJsonObject{{"enabled", s.plane.enabled}, {"normal", vec3(s.plane.normal)},
-                                      {"offset", s.plane.offset}}}};
+                                      {"offset", s.plane.offset}}},
+                {"crop", QJsonObject{{"enabled", s.crop.enabled},
+                                     {"bounds", QJsonArray{s.crop.bounds[0], s.crop.bounds[1], s.crop.bounds[2],
+                                                           s.crop.bounds[3], s.crop.bounds[4], s.crop.bounds[5]}}}}};
   if (s.camera.valid) o["camera"] = camera;
   return o;
 }
@@ -284,6 +307,7 @@ bool sessionFromJson(const QByteArray& json, Session& out, QString& error) {
   if (plane.contains("normal") && !r.vector3(plane.value("normal"), "plane.normal", n)) return false;
   if (!s.plane.setNormal(n[0], n[1], n[2])) return r.fail("plane.normal", "must not be zero");
   if (!r.ranged(plane, "offset", "plane.", s.plane.offset, -kMaxCoordinate, kMaxCoordinate)) return false;
+  if (o.contains("crop") && !r.crop(o.value("crop"), s.crop)) return false; // older sessions have none
   out = std::move(s);
   return true;
 }

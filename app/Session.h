@@ -1,6 +1,6 @@
 #pragma once
 // A session: everything needed to reproduce an image — the data source, the camera, both sides'
-// render settings, the front and back transfer functions and the cutting plane — as JSON.
+// render settings, the front and back transfer functions, the cutting plane and the crop box — as JSON.
 // Written atomically (QSaveFile); reading a broken file reports why and changes nothing.
 #include <QByteArray>
 #include <QJsonObject>
@@ -35,6 +35,7 @@ struct Session {
   std::array<SideSettings, 2> sides;              // left, right
   std::array<TransferFunction, 2> transfer;       // TransferChoice::Front, ::Back
   CutPlaneSettings plane;
+  CropBox crop; // absent in older sessions: off
 
   SideSettings& side(int i) { return sides[static_cast<std::size_t>(i)]; }
   TransferFunction& tf(TransferChoice c) { return transfer[static_cast<std::size_t>(c)]; }

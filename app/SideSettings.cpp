@@ -25,6 +25,24 @@ bool CutPlaneSettings::operator==(const CutPlaneSettings& o) const {
   return enabled == o.enabled && offset == o.offset && std::equal(normal, normal + 3, o.normal);
 }
 
+bool CropBox::fits(const double volume[6]) const {
+  for (int a = 0; a < 3; ++a) {
+    const double lo = volume[2 * a], hi = volume[2 * a + 1];
+    // A box saved from this volume reads back within a rounding error of its bounds.
+    const double slack = 1e-6 * std::max({1.0, std::fabs(lo), std::fabs(hi)});
+    // Empty along an axis only where the volume is (a single slice).
+    if (!(bounds[2 * a] < bounds[2 * a + 1]) && !(bounds[2 * a] == bounds[2 * a + 1] && lo == hi)) return false;
+    if (bounds[2 * a] < lo - slack || bounds[2 * a + 1] > hi + slack) return false;
+  }
+  return true;
+}
+
+void CropBox::reset(const double volume[6]) { std::copy(volume, volume + 6, bounds); }
+
+bool CropBox::operator==(const CropBox& o) const {
+  return enabled == o.enabled && std::equal(bounds, bounds + 6, o.bounds);
+}
+
 void setLevoyApex(SideLook& look, double value, double lo, double hi) {
   look.levoyBase = static_cast<float>(std::clamp(value, std::min(lo, hi), std::max(lo, hi)));
 }

@@ -47,6 +47,19 @@ struct CutPlaneSettings {
   bool operator==(const CutPlaneSettings& o) const;
 };
 
+// The crop box (issue 11, item 6): the part of the volume both sides render, as bounds in the
+// data's world coordinates (xmin, xmax, ymin, ymax, zmin, zmax), which is what
+// vtkVolumeMapper's cropping region planes take. It starts as the volume's bounds.
+struct CropBox {
+  bool enabled = false;
+  double bounds[6] = {0, 0, 0, 0, 0, 0};
+  // Each min below its max, and the box within `volume` (bounds as above, to a rounding error).
+  bool fits(const double volume[6]) const;
+  void reset(const double volume[6]); // the whole volume, `enabled` unchanged
+  bool operator==(const CropBox& o) const;
+  bool operator!=(const CropBox& o) const { return !(*this == o); }
+};
+
 // The Levoy triangle of one side, clamped to what the mapper can draw: the apex inside the data
 // range, the radius a fraction in (0, 1] of it, colour and opacity within [0, 1].
 void setLevoyApex(SideLook& look, double value, double lo, double hi);

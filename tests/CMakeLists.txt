@@ -41,12 +41,12 @@ voxlab_test(voxlab_app_tests
   LIBS voxlab_app ZLIB::ZLIB LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
-          render/test_equal_step.cpp render/test_speed_bench.cpp render/test_async_frames.cpp render/test_crop_clip.cpp
+          render/test_equal_step.cpp render/test_speed_bench.cpp render/test_async_frames.cpp render/test_crop.cpp render/test_crop_clip.cpp
           render/test_gpu_config.cpp
   LIBS voxlab_app LABELS "gl")
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp
-          ui/test_slice_views.cpp
+          ui/test_slice_views.cpp ui/test_crop_box.cpp
           ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp ui/test_standard_views.cpp
           ui/test_first_sight.cpp ui/test_async_view.cpp ui/test_converge_view.cpp
   # One label, "gl-ui": catch_discover_tests splits a list and shifts the properties after it (the

@@ -9,6 +9,7 @@ add_library(voxlab_ui STATIC
   ConvergeActions.cpp
   Crosshair3D.cpp
   CutPlaneDock.cpp
+  CropBoxWidget.cpp
   CutPlaneWidget.cpp
   HistogramWidget.cpp
   InfoDock.cpp
@@ -22,6 +23,7 @@ add_library(voxlab_ui STATIC
   PluginStatus.cpp
   RayProbePanel.cpp
   RenderSettingsDock.cpp
+  RenderSettingsModes.cpp
   ScreenshotDialog.cpp
   SessionEdit.cpp
   SliceCursor.cpp

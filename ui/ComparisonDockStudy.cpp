@@ -6,6 +6,7 @@
 #include "LastFolder.h"
 
 #include "AccuracyPlot.h"
+#include "AccuracyReport.h"
 #include "ComparisonView.h"
 #include "Document.h"
 #include "SceneSnapshot.h"

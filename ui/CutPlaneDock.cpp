@@ -6,7 +6,6 @@
 #include "SessionEdit.h"
 
 #include <QCheckBox>
-#include <QColorDialog>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -82,26 +81,6 @@ CutPlaneDock::CutPlaneDock(Document* document, QUndoStack* undo, QWidget* parent
   mode_->setObjectName("planeMode");
   fillModeCombo(mode_);
   sideForm->addRow(tr("Mode"), mode_);
-  auto* isoRow = new QHBoxLayout;
-  autoIso_ = new QCheckBox(tr("auto"), sides);
-  autoIso_->setObjectName("planeIsoAuto");
-  autoIso_->setToolTip(tr("Where the opacity first reaches half its peak"));
-  iso_ = new QDoubleSpinBox(sides);
-  iso_->setObjectName("planeIso");
-  iso_->setDecimals(3);
-  iso_->setKeyboardTracking(false);
-  isoRow->addWidget(autoIso_);
-  isoRow->addWidget(iso_, 1);
-  sideForm->addRow(tr("Iso value"), isoRow);
-  auto* colorRow = new QHBoxLayout;
-  autoIsoColor_ = new QCheckBox(tr("auto"), sides);
-  autoIsoColor_->setToolTip(tr("The transfer function's colour at the iso value"));
-  autoIsoColor_->setObjectName("planeIsoColorAuto");
-  isoColor_ = new QPushButton(tr("Colour…"), sides);
-  isoColor_->setObjectName("planeIsoColor");
-  colorRow->addWidget(isoColor_);
-  colorRow->addWidget(autoIsoColor_);
-  sideForm->addRow(tr("Iso colour"), colorRow);
   transfer_ = makePairCombo(sides, "planeTransfer", tr("Front transfer function"), tr("Back transfer function"));
   sideForm->addRow(tr("Transfer"), transfer_);
   sideHint_ = new QLabel(sides);
@@ -146,28 +125,6 @@ CutPlaneDock::CutPlaneDock(Document* document, QUndoStack* undo, QWidget* parent
         static_cast<core::RenderMode>(mode_->currentData().toInt());
     document_->setSide(side, s);
   });
-  connect(autoIso_, &QCheckBox::toggled, this, [this](bool on) {
-    const float v = static_cast<float>(iso_->value());
-    editLook([&](SideSettings&, SideLook& l) { l.isoValue = on ? std::numeric_limits<float>::quiet_NaN() : v; },
-             tr("Iso value"));
-  });
-  connect(iso_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-    editLook([&](SideSettings&, SideLook& l) { l.isoValue = static_cast<float>(v); }, tr("Iso value"));
-  });
-  connect(autoIsoColor_, &QCheckBox::toggled, this, [this](bool on) {
-    editLook([&](SideSettings&, SideLook& l) {
-      if (on) l.isoColor.reset();
-      else if (!l.isoColor) l.isoColor = Rgb{1.0f, 0.9f, 0.8f};
-    }, tr("Iso colour"));
-  });
-  connect(isoColor_, &QPushButton::clicked, this, [this] {
-    const SideSettings& s = document_->session().sides[static_cast<std::size_t>(side_->currentData().toInt())];
-    const Rgb c = (planeSide_->currentData().toInt() == 0 ? s.front : s.back).isoColor.value_or(Rgb{1.0f, 0.9f, 0.8f});
-    const QColor picked = QColorDialog::getColor(QColor::fromRgbF(c[0], c[1], c[2]), this, tr("Iso colour"));
-    if (!picked.isValid()) return;
-    editLook([&](SideSettings&, SideLook& l) { l.isoColor = Rgb{float(picked.redF()), float(picked.greenF()), float(picked.blueF())}; },
-             tr("Iso colour"));
-  });
   connect(transfer_, &QComboBox::currentIndexChanged, this, [this] {
     const auto choice = static_cast<TransferChoice>(transfer_->currentData().toInt());
     const bool front = planeSide_->currentData().toInt() == 0;
@@ -208,28 +165,15 @@ void CutPlaneDock::refresh() {
   const CutPlaneSettings& p = session.plane;
   const SideSettings& s = session.sides[static_cast<std::size_t>(side_->currentData().toInt())];
   const bool front = planeSide_->currentData().toInt() == 0;
-  const SideLook& l = front ? s.front : s.back;
   const double limit = offsetLimit();
   const QSignalBlocker b0(enabled_), b1(normal_[0]), b2(normal_[1]), b3(normal_[2]), b4(offset_), b5(offsetSlider_),
-      b6(mode_), b7(autoIso_), b8(iso_), b9(autoIsoColor_), b10(transfer_);
+      b6(mode_), b10(transfer_);
   enabled_->setChecked(p.enabled);
   for (int i = 0; i < 3; ++i) normal_[i]->setValue(p.normal[i]);
   offset_->setRange(-limit, limit);
   offset_->setValue(p.offset);
   offsetSlider_->setValue(static_cast<int>(std::lround(p.offset / limit * kSliderSteps)));
   mode_->setCurrentIndex(mode_->findData(static_cast<int>(front ? s.mode : s.backMode)));
-  iso_->setRange(document_->valueMin(), document_->valueMax());
-  autoIso_->setChecked(std::isnan(l.isoValue));
-  iso_->setEnabled(!std::isnan(l.isoValue));
-  if (!std::isnan(l.isoValue)) iso_->setValue(l.isoValue);
-  autoIsoColor_->setChecked(!l.isoColor);
-  isoColor_->setEnabled(l.isoColor.has_value());
-  if (l.isoColor) {
-    const Rgb& c = *l.isoColor;
-    isoColor_->setStyleSheet(QString("background-color: %1").arg(QColor::fromRgbF(c[0], c[1], c[2]).name()));
-  } else {
-    isoColor_->setStyleSheet(QString());
-  }
   transfer_->setCurrentIndex(transfer_->findData(static_cast<int>(front ? s.frontTransfer : s.backTransfer)));
   // A mapper that ignores the plane (VTK's) has no sides of it: its per-side mode and transfer
   // function would silently do nothing, so they are off and say why.

@@ -1,6 +1,7 @@
 #pragma once
 // Dock for the cutting plane: on/off, normal and offset (undoable), and per side of the view
-// and of the plane the mode, the iso value and colour and which transfer function applies.
+// and of the plane the mode and which transfer function applies (the iso value and colour are
+// the mode's parameters, in the render-settings dock).
 // The same plane is drawn and dragged in the 3D views by CutPlaneWidget.
 #include <QDockWidget>
 
@@ -43,10 +44,6 @@ private:
   QComboBox* side_;
   QComboBox* planeSide_;
   QComboBox* mode_;
-  QCheckBox* autoIso_;
-  QDoubleSpinBox* iso_;
-  QCheckBox* autoIsoColor_;
-  QPushButton* isoColor_;
   QComboBox* transfer_;
   QLabel* sideHint_; // why the per-side controls are off for a mapper without the plane
   int dragKey_ = -1;

@@ -128,6 +128,13 @@ LevoyDock::LevoyDock(Document* document, QUndoStack* undo, QWidget* parent)
   refreshHistogram();
 }
 
+void LevoyDock::showTriangle(int side, int planeSide) {
+  side_->setCurrentIndex(side_->findData(side));
+  planeSide_->setCurrentIndex(planeSide_->findData(planeSide));
+  show();
+  raise();
+}
+
 const SideLook& LevoyDock::look() const {
   const SideSettings& s = document_->session().sides[static_cast<std::size_t>(side_->currentData().toInt())];
   return planeSide_->currentData().toInt() == 0 ? s.front : s.back;

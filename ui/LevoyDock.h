@@ -24,6 +24,8 @@ class LevoyDock : public QDockWidget {
 public:
   LevoyDock(Document* document, QUndoStack* undo, QWidget* parent = nullptr);
   LevoyTriangleEditor* editor() const { return editor_; }
+  // Shows and raises the dock on one triangle: view side 0 left / 1 right, plane side 0 front / 1 back.
+  void showTriangle(int side, int planeSide);
 
 signals:
   void interacting(bool on);

@@ -198,7 +198,8 @@ void MainWindow::onLoaded(const LoadResult& result) {
   }
   options_.preset.clear(); // a preset named on the command line applies to the first volume only
   setWindowTitle(QString("VoxLab — %1").arg(QString::fromStdString(result.volume.displayName)));
-  statusBar()->showMessage(tr("Loaded %1").arg(source), kMessageMs);
+  statusBar()->showMessage(document_->cropWasReset() ? tr("Loaded %1; the crop box did not fit it and was reset").arg(source)
+                                                    : tr("Loaded %1").arg(source), kMessageMs);
   addRecent(source);
   saveSettings();
   emit loadFinished(true, QString());

@@ -24,6 +24,7 @@ class ComparisonView;
 class Document;
 class InfoDock;
 class ComparisonDock;
+class CropBoxWidget;
 class CutPlaneDock;
 class CutPlaneWidget;
 class LevoyDock;
@@ -68,6 +69,7 @@ public:
   CutPlaneDock* planeDock() const { return planeDock_; }
   RenderSettingsDock* settingsDock() const { return settingsDock_; }
   CutPlaneWidget* planeWidget() const { return planeWidget_; }
+  CropBoxWidget* cropWidget() const { return cropWidget_; }
   ComparisonDock* comparisonDock() const { return comparisonDock_; }
 
   // What File > Save Session writes: the document's settings, the data source, the camera
@@ -128,6 +130,7 @@ private:
   CutPlaneDock* planeDock_ = nullptr;
   RenderSettingsDock* settingsDock_ = nullptr;
   CutPlaneWidget* planeWidget_ = nullptr;
+  CropBoxWidget* cropWidget_ = nullptr;
   ComparisonDock* comparisonDock_ = nullptr;
   std::optional<Session> pendingSession_;
   Autosave* autosave_ = nullptr;

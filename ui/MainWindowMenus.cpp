@@ -3,6 +3,7 @@
 
 #include "ComparisonDock.h"
 #include "ComparisonView.h"
+#include "CropBoxWidget.h"
 #include "ConvergeActions.h"
 #include "CutPlaneDock.h"
 #include "CutPlaneWidget.h"
@@ -117,6 +118,14 @@ void MainWindow::buildMenus() {
   planeWidget->setCheckable(true);
   planeWidget->setChecked(planeWidget_->shown());
   planeWidget->setObjectName("actionPlaneWidget");
+  // The crop box: both sides render only what is inside it (its handles move its faces).
+  QAction* crop = viewMenu->addAction(tr("&Crop Box"), QKeySequence(tr("B")), this,
+                                      [this](bool on) { cropWidget_->setCropping(on); });
+  crop->setCheckable(true);
+  crop->setObjectName("actionCropBox");
+  connect(cropWidget_, &CropBoxWidget::croppingChanged, crop, &QAction::setChecked);
+  QAction* resetCrop = viewMenu->addAction(tr("R&eset Crop"), QKeySequence(tr("Shift+B")), cropWidget_, &CropBoxWidget::reset);
+  resetCrop->setObjectName("actionResetCrop");
   QMenu* docks = viewMenu->addMenu(tr("&Docks"));
   int dockKey = 3;
   for (QDockWidget* d : std::initializer_list<QDockWidget*>{info_, tfDock_, levoyDock_, planeDock_, settingsDock_, comparisonDock_}) {
@@ -240,6 +249,7 @@ void MainWindow::showShortcuts() {
          "<tr><td>Ctrl+Z, Ctrl+Shift+Z</td><td>undo, redo transfer-function and plane edits</td></tr>"
          "<tr><td>Ctrl+3 … Ctrl+8</td><td>show or hide the docks (Ctrl+8: comparison)</td></tr>"
          "<tr><td>P</td><td>show or hide the cutting-plane widget (drag the plane or its arrow)</td></tr>"
+         "<tr><td>B / Shift+B</td><td>crop box on or off (drag its handles) / reset the crop to the whole volume</td></tr>"
          "</table>"));
 }
 

@@ -5,6 +5,7 @@
 #include "ComparisonDock.h"
 #include "ComparisonView.h"
 #include "CutPlaneDock.h"
+#include "CropBoxWidget.h"
 #include "CutPlaneWidget.h"
 #include "Document.h"
 #include "InfoDock.h"
@@ -38,8 +39,9 @@ void MainWindow::buildDocks() {
   tfDock_ = new TransferFunctionDock(document_, undo_, this);
   levoyDock_ = new LevoyDock(document_, undo_, this);
   planeDock_ = new CutPlaneDock(document_, undo_, this);
-  settingsDock_ = new RenderSettingsDock(document_, this);
+  settingsDock_ = new RenderSettingsDock(document_, undo_, this);
   planeWidget_ = new CutPlaneWidget(view_, document_, undo_, this);
+  cropWidget_ = new CropBoxWidget(view_, document_, undo_, this);
   comparisonDock_ = new ComparisonDock(view_, document_, this);
   planeWidget_->setShown(QSettings().value("view/planeWidget", true).toBool());
   // Editors on the right beside the volume info, settings and plane on the left; tabs keep the
@@ -63,6 +65,7 @@ void MainWindow::buildDocks() {
   connect(tfDock_, &TransferFunctionDock::interacting, view_, &ComparisonView::setInteracting);
   connect(levoyDock_, &LevoyDock::interacting, view_, &ComparisonView::setInteracting);
   connect(planeDock_, &CutPlaneDock::interacting, view_, &ComparisonView::setInteracting);
+  connect(settingsDock_, &RenderSettingsDock::levoyTriangleRequested, levoyDock_, &LevoyDock::showTriangle);
 }
 
 void MainWindow::fitDockAreas() {
@@ -125,6 +128,8 @@ bool MainWindow::openSession(const QString& path, QString& error) {
 void MainWindow::applySession(const Session& session) {
   Session s = session;
   s.source = document_->volume().source;
+  // A session's crop box applies only where it fits this volume (an older session has none).
+  if (document_->fitCrop(s)) statusBar()->showMessage(tr("The session's crop box does not fit this volume: reset"), 8000);
   document_->setSession(s);
   undo_->clear();
   view_->setLayout(s.sideBySide ? ViewLayout::SideBySide : ViewLayout::Single);

@@ -25,8 +25,8 @@ QDoubleSpinBox* coefficient(QWidget* parent, const char* name, double max, doubl
 }
 } // namespace
 
-RenderSettingsDock::RenderSettingsDock(Document* document, QWidget* parent)
-    : QDockWidget(parent), document_(document) {
+RenderSettingsDock::RenderSettingsDock(Document* document, QUndoStack* undo, QWidget* parent)
+    : QDockWidget(parent), document_(document), undo_(undo) {
   setObjectName("RenderSettingsDock");
   setDockTitles(this, tr("Settings"), tr("Render settings"));
   auto* body = new QWidget(this);
@@ -42,6 +42,7 @@ RenderSettingsDock::RenderSettingsDock(Document* document, QWidget* parent)
   mode_->setObjectName("settingsMode");
   fillModeCombo(mode_);
   form->addRow(tr("Mode"), mode_);
+  buildModeParameters(body, form);
   shade_ = new QCheckBox(tr("Phong shading"), body);
   shade_->setObjectName("settingsShade");
   form->addRow(shade_);
@@ -123,6 +124,7 @@ RenderSettingsDock::RenderSettingsDock(Document* document, QWidget* parent)
   });
   connect(threads_, &QSpinBox::valueChanged, this, [this](int v) { edit([v](SideSettings& s) { s.threads = v; }); });
   connect(document_, &Document::propertyChanged, this, &RenderSettingsDock::refresh);
+  connect(document_, &Document::volumeChanged, this, &RenderSettingsDock::refresh); // the iso value's range
   refresh();
 }
 
@@ -156,6 +158,7 @@ void RenderSettingsDock::refresh() {
   imageFactor_->setEnabled(s.interactive);
   stepFactor_->setEnabled(s.interactive);
   threads_->setValue(s.threads);
+  refreshModeParameters();
 }
 
 } // namespace voxlab

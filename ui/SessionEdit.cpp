@@ -20,6 +20,7 @@ void copyPart(SessionPart part, const Session& from, Session& to) {
     }
     break;
   case SessionPart::Plane: to.plane = from.plane; break;
+  case SessionPart::Crop: to.crop = from.crop; break;
   case SessionPart::Whole: to = from; break;
   }
 }

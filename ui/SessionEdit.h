@@ -1,6 +1,6 @@
 #pragma once
 // Undoable edits of the document's session. A command remembers the part of the session it
-// changed (transfer functions, per-side looks, or the plane) before and after, so undoing a
+// changed (transfer functions, per-side looks, the plane or the crop box) before and after, so undoing a
 // transfer-function edit never reverts an unrelated render setting made since. Consecutive
 // edits of one drag merge into one step.
 #include <QUndoCommand>
@@ -15,7 +15,7 @@ namespace voxlab {
 
 class Document;
 
-enum class SessionPart { Transfer = 1, Looks = 2, Plane = 3, Whole = 4 }; // Whole: presets, sessions
+enum class SessionPart { Transfer = 1, Looks = 2, Plane = 3, Whole = 4, Crop = 5 }; // Whole: presets, sessions
 
 class SessionEdit : public QUndoCommand {
 public:

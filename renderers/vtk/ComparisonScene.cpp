@@ -144,6 +144,12 @@ void ComparisonScene::applySide(Side which) {
     entry->configure(m, side.technique, input_);
     for (const auto& [key, value] : side.technique.mapperSettings) entry->setSetting(m, key, value);
   }
+  // Cropping is vtkVolumeMapper's own API: VTK's mappers honour it natively, ours reads it too.
+  m->SetCropping(side.technique.cropping ? 1 : 0);
+  if (side.technique.cropping) {
+    m->SetCroppingRegionPlanes(side.technique.croppingPlanes);
+    m->SetCroppingRegionFlagsToSubVolume();
+  }
   applyIsoValue(side.volume->GetProperty(), side.technique, input_);
   side.label->SetInput(describeSide(side.mapperLabel, m, side.technique, input_).c_str());
 }

@@ -53,6 +53,10 @@ struct Technique {
   SideLook back;
   // Colour, opacity and shading behind the plane; null: the volume's own property.
   vtkSmartPointer<vtkVolumeProperty> backProperty;
+  // Crop box (every mapper, through vtkVolumeMapper's cropping API): only the sub-volume within
+  // these world-coordinate bounds (xmin, xmax, ymin, ymax, zmin, zmax) renders.
+  bool cropping = false;
+  double croppingPlanes[6] = {0, 0, 0, 0, 0, 0};
   // Accuracy knobs (issue 5), our mapper only. Empty interpolation: the property's type.
   std::optional<core::Interpolation> interpolation;
   core::GradientFilter gradientFilter = core::GradientFilter::Central;

@@ -3,8 +3,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <vtkImageData.h>
 #include <vtkPiecewiseFunction.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace voxlab;
@@ -57,4 +59,50 @@ TEST_CASE("presets set the technique and an unknown one changes nothing", "[app]
   doc.setTransfer(TransferChoice::Front, tf);
   CHECK_THAT(doc.property(0)->GetScalarOpacity()->GetValue(tf.opacity()[static_cast<std::size_t>(i)].x),
              WithinAbs(0.625, 1e-9));
+}
+
+TEST_CASE("a crop box survives a new volume only where it still fits", "[app][document][crop]") {
+  Document doc;
+  LoadResult big = loadVolume("generated:sphere:32");
+  REQUIRE(big.ok);
+  doc.setVolume(big.volume);
+  double b[6];
+  doc.volumeBounds(b);
+  // A fresh volume's box is the volume's bounds, not cropping.
+  CHECK_FALSE(doc.session().crop.enabled);
+  CHECK(std::equal(b, b + 6, doc.session().crop.bounds));
+  CHECK_FALSE(doc.cropWasReset());
+
+  LoadResult small = loadVolume("generated:sphere:16");
+  REQUIRE(small.ok);
+  double smallBounds[6];
+  small.volume.image->GetBounds(smallBounds);
+  REQUIRE(smallBounds[1] < b[1]);
+  // A box inside the small volume is kept when the volume changes.
+  Session s = doc.session();
+  s.crop.enabled = true;
+  const double inside[6] = {smallBounds[0], 0.5 * smallBounds[1], smallBounds[2], smallBounds[3], smallBounds[4], smallBounds[5]};
+  std::copy(inside, inside + 6, s.crop.bounds);
+  doc.setSession(s);
+  CHECK(doc.technique(0).cropping);
+  CHECK(doc.technique(1).croppingPlanes[1] == inside[1]);
+  doc.setVolume(small.volume);
+  CHECK_FALSE(doc.cropWasReset());
+  CHECK(doc.session().crop.enabled);
+  CHECK(std::equal(inside, inside + 6, doc.session().crop.bounds));
+
+  // One reaching past the new volume is reset to its bounds, and the document says so.
+  s = doc.session();
+  s.crop.bounds[1] = smallBounds[1];
+  doc.setSession(s);
+  doc.setVolume(big.volume); // fits the big one: kept
+  CHECK_FALSE(doc.cropWasReset());
+  s = doc.session();
+  s.crop.bounds[1] = b[1];
+  doc.setSession(s);
+  doc.setVolume(small.volume);
+  CHECK(doc.cropWasReset());
+  CHECK(doc.session().crop.enabled);
+  CHECK(std::equal(smallBounds, smallBounds + 6, doc.session().crop.bounds));
+  CHECK(doc.technique(0).croppingPlanes[1] == smallBounds[1]);
 }

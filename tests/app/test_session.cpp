@@ -13,6 +13,7 @@
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 
@@ -62,6 +63,9 @@ Session sampleSession() {
   s.plane.enabled = true;
   s.plane.setNormal(1, 1, 0);
   s.plane.offset = -2.5;
+  s.crop.enabled = true;
+  const double crop[6] = {1.5, 40.25, 0.0, 64.0, 8.0, 33.0};
+  std::copy(crop, crop + 6, s.crop.bounds);
   return s;
 }
 
@@ -78,6 +82,7 @@ void checkSame(const Session& a, const Session& b) {
   CHECK(a.transfer[0] == b.transfer[0]);
   CHECK(a.transfer[1] == b.transfer[1]);
   CHECK(a.plane == b.plane);
+  CHECK(a.crop == b.crop);
 }
 } // namespace
 
@@ -167,6 +172,11 @@ TEST_CASE("a broken session is refused with the reason and changes nothing", "[a
   };
   refuse(mutate("sides", QJsonArray{}), "\"sides\"");
   refuse(mutate("plane", QJsonObject{{"normal", QJsonArray{0, 0, 0}}}), "plane.normal");
+  refuse(mutate("crop", QJsonObject{{"enabled", true}, {"bounds", QJsonArray{0, 1, 0, 1, 0}}}), "\"crop.bounds\" must be [xmin, xmax");
+  refuse(mutate("crop", QJsonObject{{"enabled", true}, {"bounds", QJsonArray{0, 1, 5, 2, 0, 1}}}), "each min at most its max");
+  refuse(mutate("crop", QJsonObject{{"enabled", "yes"}, {"bounds", QJsonArray{0, 1, 0, 1, 0, 1}}}), "\"crop.enabled\"");
+  refuse(mutate("crop", QJsonObject{{"enabled", true}}), "\"crop.bounds\" is missing");
+  refuse(mutate("crop", 3), "\"crop\" must be an object");
   QJsonArray sides = good["sides"].toArray();
   QJsonObject left = sides[0].toObject();
   left["mode"] = "hologram";
@@ -194,6 +204,37 @@ TEST_CASE("a broken session is refused with the reason and changes nothing", "[a
   checkSame(before, state);
   CHECK_FALSE(loadSession(kOut + "/no_such_session.json", state, error));
   CHECK_THAT(error.toStdString(), Contains("cannot read"));
+}
+
+TEST_CASE("a session from before the crop box loads with the crop off", "[app][session][crop]") {
+  QJsonObject old = sessionToJson(sampleSession());
+  old.remove("crop");
+  Session back;
+  QString error;
+  REQUIRE(sessionFromJson(QJsonDocument(old).toJson(), back, error));
+  CHECK_FALSE(back.crop.enabled);
+  CHECK(back.plane == sampleSession().plane); // the rest reads as before
+  CHECK(back.sides[0] == sampleSession().sides[0]);
+}
+
+TEST_CASE("a crop box fits a volume only inside its bounds, with each min below its max", "[app][session][crop]") {
+  const double volume[6] = {0, 63, -10, 10, 5, 5.5};
+  CropBox c;
+  CHECK_FALSE(c.fits(volume)); // a fresh box (all zeros) is empty
+  c.reset(volume);
+  CHECK(c.fits(volume));
+  CHECK_FALSE(c.enabled); // reset keeps whether it crops
+  c.bounds[1] = 63.0 + 1e-9; // a rounding error over the edge still fits
+  CHECK(c.fits(volume));
+  c.bounds[1] = 63.5;
+  CHECK_FALSE(c.fits(volume));
+  c.bounds[1] = 20.0;
+  c.bounds[2] = 10.0; // ymin == ymax on a volume 20 thick
+  CHECK_FALSE(c.fits(volume));
+  const double slice[6] = {0, 63, 0, 63, 7, 7}; // one slice: the box is flat there too
+  CropBox flat;
+  flat.reset(slice);
+  CHECK(flat.fits(slice));
 }
 
 TEST_CASE("a session builds the properties and techniques of both sides", "[app][session]") {
@@ -226,6 +267,11 @@ TEST_CASE("a session builds the properties and techniques of both sides", "[app]
   CHECK_THAT(setup.back[0]->GetScalarOpacity()->GetValue(0.3), WithinAbs(0.125, 1e-9));
   CHECK_THAT(setup.back[1]->GetScalarOpacity()->GetValue(0.3), WithinAbs(0.3, 1e-9));
   CHECK(setup.technique[1].mode == core::RenderMode::Mip);
+  // The crop box crops both sides with the same planes.
+  for (const Technique& side : setup.technique) {
+    CHECK(side.cropping);
+    CHECK(std::equal(s.crop.bounds, s.crop.bounds + 6, side.croppingPlanes));
+  }
 
   vtkNew<vtkCamera> cam;
   applyCamera(s.camera, cam);

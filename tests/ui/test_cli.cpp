@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include <QDir>
+#include <QFile>
 #include <QImage>
 #include <QSettings>
 
@@ -162,4 +163,39 @@ TEST_CASE("render without --mapper renders the pair the window opens with", "[cl
   CHECK(image.size() == QSize(96, 48));
   CHECK(testing::stddevOfLuma(image.copy(0, 0, 48, 48)) > 5.0);
   CHECK(testing::stddevOfLuma(image.copy(48, 0, 48, 48)) > 5.0);
+}
+
+TEST_CASE("render --crop takes six data coordinates, refuses anything else and crops both sides", "[ui][cli][crop]") {
+  testing::app();
+  RenderArgs ok;
+  REQUIRE(parseRenderArgs({"--crop", "0,10.5,-2,3,4,5", "--out", "x.png"}, ok).empty());
+  CHECK(ok.request.technique[0].cropping);
+  const double expected[6] = {0, 10.5, -2, 3, 4, 5};
+  for (int i = 0; i < 6; ++i) CHECK(ok.request.technique[0].croppingPlanes[i] == expected[i]);
+  for (const char* bad : {"0,1,2,3,4", "0,1,2,3,4,5,6", "1,0,0,1,0,1", "0,1,a,1,0,1", "0,1,1,1,0,1", ""}) {
+    RenderArgs r;
+    INFO(bad);
+    CHECK(parseRenderArgs({"--crop", bad, "--out", "x.png"}, r) ==
+          std::string("--crop needs X0,X1,Y0,Y1,Z0,Z1 in data coordinates with each minimum below its maximum, got '") +
+              bad + "'");
+  }
+  RenderArgs none;
+  CHECK(parseRenderArgs({"--out", "x.png", "--crop"}, none) == "--crop needs a value");
+  CHECK(renderUsage().find("[--crop X0,X1,Y0,Y1,Z0,Z1]") != std::string::npos);
+  const QString out = QDir(VOXLAB_TEST_OUTPUT).filePath("cli_crop.png");
+  // A box beside the volume (bounds 0..15) is refused once the volume is known.
+  CHECK(runRenderCommand({"--input", "generated:sphere:16", "--crop", "20,30,0,15,0,15", "--frames", "0", "--out",
+                          out.toStdString()}) == 2);
+  // Cropped to its left half (x <= 7.5), both sides of the default pair leave their right half empty.
+  QFile::remove(out);
+  REQUIRE(runRenderCommand({"--input", "generated:sphere:16", "--crop", "0,7.5,0,15,0,15", "--size", "128x64",
+                            "--frames", "0", "--no-labels", "--out", out.toStdString()}) == 0);
+  const QImage image(out);
+  REQUIRE(image.size() == QSize(128, 64));
+  for (int side = 0; side < 2; ++side) {
+    INFO("side " << side);
+    const QImage view = image.copy(64 * side, 0, 64, 64);
+    CHECK(testing::stddevOfLuma(view.copy(0, 0, 30, 64)) > 2.0);  // the kept half shows the volume
+    CHECK(testing::stddevOfLuma(view.copy(35, 0, 29, 64)) < 0.5); // the cropped half is background
+  }
 }

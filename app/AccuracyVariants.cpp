@@ -1,0 +1,80 @@
+#include "AccuracyVariants.h"
+
+#include "core/RenderParams.h"
+#include "vtk/BuiltinMappers.h"
+
+#include <sstream>
+
+namespace voxlab {
+
+std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quick) {
+  core::RenderMode m = core::RenderMode::Composite;
+  core::parseMode(mode, m);
+  std::vector<AccuracyVariant> v;
+  auto ours = [&](core::Interpolation interp, double step, const std::string& extra = {}) {
+    AccuracyVariant x;
+    x.mapper = mapper_id::kVoxlab;
+    x.interpolation = core::interpolationName(interp);
+    x.stepVoxels = step;
+    x.technique.mode = m;
+    x.technique.interpolation = interp;
+    std::ostringstream n;
+    n << x.interpolation << " step " << step << (extra.empty() ? "" : " " + extra);
+    x.name = n.str();
+    return x;
+  };
+  const std::vector<double> steps = quick ? std::vector<double>{2, 0.5} : std::vector<double>{2, 1, 0.5, 0.25};
+  std::vector<core::Interpolation> filters{core::Interpolation::Nearest, core::Interpolation::Trilinear,
+                                           core::Interpolation::CatmullRom};
+  if (!quick && m != core::RenderMode::Isosurface) filters.push_back(core::Interpolation::CubicBSpline);
+  for (core::Interpolation f : filters)
+    for (double s : steps) v.push_back(ours(f, s));
+  // The other knobs, one at a time, at trilinear and a one-voxel step.
+  const core::Interpolation lin = core::Interpolation::Trilinear;
+  if (m == core::RenderMode::Composite) {
+    AccuracyVariant a = ours(lin, 1, "no opacity correction");
+    a.technique.opacityCorrection = false;
+    v.push_back(a);
+    AccuracyVariant b = ours(lin, 1, "jittered");
+    b.technique.jitter = true;
+    v.push_back(b);
+    for (float et : {0.95f, 0.999f}) {
+      AccuracyVariant c = ours(lin, 1, "early termination " + std::to_string(et).substr(0, 5));
+      c.technique.earlyTerminationAlpha = et;
+      v.push_back(c);
+    }
+  }
+  if (m == core::RenderMode::Isosurface) {
+    for (double s : {2.0, 1.0}) {
+      AccuracyVariant a = ours(lin, s, "no hit refinement");
+      a.technique.refineIsoHit = false;
+      v.push_back(a);
+    }
+  }
+  if (m != core::RenderMode::Mip) {
+    AccuracyVariant g = ours(lin, 1, "Sobel gradients");
+    g.technique.gradientFilter = core::GradientFilter::Sobel;
+    v.push_back(g);
+  }
+  AccuracyVariant k = ours(lin, 1, "image / 2");
+  k.coarsen = 2;
+  v.push_back(k);
+  // VTK's mappers at their sample distances (they interpolate linearly from the property).
+  auto vtk = [&](const std::string& id, double s) {
+    AccuracyVariant x;
+    x.mapper = id;
+    x.stepVoxels = s;
+    x.technique.mode = m;
+    std::ostringstream n;
+    n << id << " step " << s;
+    x.name = n.str();
+    return x;
+  };
+  for (double s : steps) {
+    if (m != core::RenderMode::Isosurface) v.push_back(vtk(mapper_id::kFixedPoint, s));
+  }
+  for (double s : quick ? std::vector<double>{1} : std::vector<double>{2, 1, 0.5}) v.push_back(vtk(mapper_id::kGpu, s));
+  return v;
+}
+
+} // namespace voxlab
