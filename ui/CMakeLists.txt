@@ -1,7 +1,7 @@
 # Qt widgets only: the main window, the Qt 6 <-> VTK viewport bridge and the docks.
 add_library(voxlab_ui STATIC
+  AccuracyStudyPanel.cpp
   ComparisonDock.cpp
-  ComparisonDockControls.cpp
   ComparisonDockRun.cpp
   ComparisonDockStudy.cpp
   ComparisonImageWidget.cpp
@@ -11,6 +11,8 @@ add_library(voxlab_ui STATIC
   CutPlaneDock.cpp
   CropBoxWidget.cpp
   CutPlaneWidget.cpp
+  DifferencePanel.cpp
+  FrameTimePanel.cpp
   HistogramWidget.cpp
   InfoDock.cpp
   LevoyDock.cpp
@@ -22,6 +24,7 @@ add_library(voxlab_ui STATIC
   MainWindowAutosave.cpp
   PluginStatus.cpp
   RayProbePanel.cpp
+  ReferencePanel.cpp
   RenderSettingsDock.cpp
   RenderSettingsModes.cpp
   ScreenshotDialog.cpp

@@ -2,28 +2,19 @@
 
 #include "DockControls.h"
 
+#include "AccuracyStudyPanel.h"
 #include "ComparisonImageWidget.h"
 #include "ComparisonView.h"
 #include "Document.h"
+#include "FrameTimePanel.h"
 #include "RayProbePanel.h"
+#include "ReferencePanel.h"
 #include "SceneSetup.h"
 #include "SceneSnapshot.h"
 #include "VtkViewport.h"
 
-#include <QApplication>
-#include <QCheckBox>
-#include <QComboBox>
-#include <QDoubleSpinBox>
-#include <QFormLayout>
-#include <QGroupBox>
-#include <QHBoxLayout>
 #include <QJsonDocument>
-#include <QLabel>
 #include <QProgressDialog>
-#include <QPushButton>
-#include <QSettings>
-#include <QSlider>
-#include <QSpinBox>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -31,15 +22,7 @@
 #include <vtkRenderer.h>
 #include <vtkVolumeProperty.h>
 
-#include <cmath>
-
 namespace voxlab {
-namespace {
-
-QString number(double v, int decimals) {
-  return std::isinf(v) ? QStringLiteral("∞") : QString::number(v, 'f', decimals);
-}
-} // namespace
 
 ComparisonDock::ComparisonDock(ComparisonView* view, Document* document, QWidget* parent)
     : QDockWidget(parent), view_(view), document_(document) {
@@ -47,26 +30,41 @@ ComparisonDock::ComparisonDock(ComparisonView* view, Document* document, QWidget
   setDockTitles(this, tr("Compare"), tr("Comparison"));
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
-  layout->addWidget(buildCompareGroup(body), 1);
-  layout->addWidget(buildTimingGroup(body));
-  layout->addWidget(buildReferenceGroup(body));
-  layout->addWidget(buildAccuracyGroup(body));
+  difference_ = new DifferencePanel(kDebounceMs, body);
+  frameTime_ = new FrameTimePanel(body);
+  referencePanel_ = new ReferencePanel(body);
+  accuracy_ = new AccuracyStudyPanel(kStudySize, body);
   probe_ = new RayProbePanel(view_, body);
+  layout->addWidget(difference_, 1);
+  layout->addWidget(frameTime_);
+  layout->addWidget(referencePanel_);
+  layout->addWidget(accuracy_);
   layout->addWidget(probe_);
   setScrollingWidget(this, body);
-  connect(image_, &ComparisonImageWidget::pixelClicked, probe_, &RayProbePanel::probe);
+
+  connect(difference_, &DifferencePanel::compareRequested, this, [this] { compare(); });
+  const auto compareAgain = [this] {
+    if (sides_.ok) updateDifference(); // the same images, another target, unit or white point
+  };
+  connect(difference_, &DifferencePanel::targetChanged, this, compareAgain);
+  connect(difference_, &DifferencePanel::differenceChanged, this, compareAgain);
+  connect(difference_->image(), &ComparisonImageWidget::pixelClicked, probe_, &RayProbePanel::probe);
+  connect(frameTime_, &FrameTimePanel::measureRequested, this, [this] { measure(); });
+  connect(referencePanel_, &ReferencePanel::renderRequested, this, [this] { renderReferenceNow(); });
+  connect(accuracy_, &AccuracyStudyPanel::runRequested, this, [this] { runAccuracyStudy(); });
+  connect(accuracy_, &AccuracyStudyPanel::saveCsvRequested, this, &ComparisonDock::saveAccuracyCsv);
 
   debounce_ = new QTimer(this);
   debounce_->setSingleShot(true);
   debounce_->setInterval(kDebounceMs);
   connect(debounce_, &QTimer::timeout, this, [this] {
-    if (isVisible() && auto_->isChecked() && !busy_) compare();
+    if (isVisible() && difference_->autoCompare() && !busy_) compare();
   });
   // The view changed: compare again once it has rested for a moment.
   connect(view_->viewport(), &VtkViewport::frameRendered, this, &ComparisonDock::scheduleUpdate);
   connect(document_, &Document::volumeChanged, this, [this] {
     reference_ = {}; // a reference of another volume means nothing
-    referenceStatus_->setText(tr("No reference yet."));
+    referencePanel_->setStatus(tr("No reference yet."));
   });
   connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) {
     if (shown) scheduleUpdate();
@@ -75,20 +73,21 @@ ComparisonDock::ComparisonDock(ComparisonView* view, Document* document, QWidget
 
 ComparisonDock::~ComparisonDock() = default;
 
-void ComparisonDock::setTarget(Target target) { target_->setCurrentIndex(static_cast<int>(target)); }
-ComparisonDock::Target ComparisonDock::target() const { return static_cast<Target>(target_->currentIndex()); }
+void ComparisonDock::setTarget(Target target) { difference_->setTarget(target); }
+ComparisonDock::Target ComparisonDock::target() const { return difference_->target(); }
+QDialog* ComparisonDock::accuracyPlotDialog() const { return accuracy_->plotDialog(); }
 
 void ComparisonDock::scheduleUpdate() {
   if (busy_) {
     changedWhileBusy_ = true; // the run works on the scene as it was when it started
     return;
   }
-  if (isVisible() && auto_->isChecked()) debounce_->start();
+  if (isVisible() && difference_->autoCompare()) debounce_->start();
 }
 
 void ComparisonDock::fail(const QString& why) {
   lastError_ = why;
-  status_->setText(why);
+  difference_->setStatus(why);
   emit compared(false);
 }
 
@@ -139,7 +138,7 @@ std::string ComparisonDock::referenceKey(Side side, int width, int height) const
 }
 
 bool ComparisonDock::compare() { return render(0); }
-bool ComparisonDock::measure() { return render(frames_->value()); }
+bool ComparisonDock::measure() { return render(frameTime_->frames()); }
 
 bool ComparisonDock::render(int frames) {
   if (busy_) return false;
@@ -152,7 +151,7 @@ bool ComparisonDock::render(int frames) {
   // Both sides render offscreen on a worker, from copies of the scene: the window stays usable.
   SceneSnapshot scene;
   const SidesRequest request = detached(sidesRequest(w, h, frames), scene);
-  if (frames > 0) timing_->setText(tr("Measuring %1 frames of each side…").arg(frames));
+  if (frames > 0) frameTime_->setTiming(tr("Measuring %1 frames of each side…").arg(frames));
   ModalRun run(*this,
                frames > 0 ? tr("Measuring %1 frames of each side offscreen (%2×%3)…").arg(frames).arg(w).arg(h)
                           : tr("Rendering both sides offscreen (%1×%2)…").arg(w).arg(h),
@@ -163,7 +162,7 @@ bool ComparisonDock::render(int frames) {
   const bool cancelled = run.cancelled();
   run.finish();
   if (cancelled) {
-    status_->setText(tr("Cancelled; the previous comparison stays."));
+    difference_->setStatus(tr("Cancelled; the previous comparison stays."));
     if (frames > 0) showTiming();
     return false;
   }
@@ -191,7 +190,7 @@ void ComparisonDock::showTiming() {
   const int n = sides_.timedFrames;
   const QString how = n > 0 ? tr("median of %1 frames after a warm-up").arg(n) : tr("one frame, including uploads (press Measure)");
   const double* ms = n > 0 ? sides_.medianFrameMs : sides_.firstFrameMs;
-  timing_->setText(tr("Left (%1): <b>%2 ms</b><br>Right (%3): <b>%4 ms</b><br>%5, offscreen at %6×%7 per side.")
+  frameTime_->setTiming(tr("Left (%1): <b>%2 ms</b><br>Right (%3): <b>%4 ms</b><br>%5, offscreen at %6×%7 per side.")
                        .arg(sideName(Side::Left)).arg(ms[0], 0, 'f', 1)
                        .arg(sideName(Side::Right)).arg(ms[1], 0, 'f', 1)
                        .arg(how).arg(sides_.image[0].width).arg(sides_.image[0].height));
@@ -202,13 +201,12 @@ bool ComparisonDock::updateDifference() {
   const RgbImage* a = &sides_.image[0];
   const RgbImage* b = &sides_.image[1];
   QString nameA = tr("Left"), nameB = tr("Right");
-  status_->clear();
+  difference_->setStatus({});
   if (t != Target::LeftVsRight) {
     const Side side = t == Target::LeftVsReference ? Side::Left : Side::Right;
     if (!hasReference()) {
       result_ = {};
-      image_->setImages({}, {}, {});
-      metricsLabel_->setText(tr("—"));
+      difference_->clearDifference();
       fail(tr("No reference yet: press Render Reference."));
       return false;
     }
@@ -217,12 +215,11 @@ bool ComparisonDock::updateDifference() {
     nameA = side == Side::Left ? tr("Left") : tr("Right");
     nameB = tr("Reference");
     if (referenceKey_ != referenceKey(side, a->width, a->height) || referenceSide_ != side) {
-      status_->setText(tr("The reference was made for %1; the view or the settings have changed since. "
+      difference_->setStatus(tr("The reference was made for %1; the view or the settings have changed since. "
                           "Render it again for a fair comparison.").arg(referenceLabel_));
     }
   }
-  const auto mode = static_cast<core::DifferenceMode>(diffMode_->currentData().toInt());
-  DifferenceResult d = compareRgbImages(*a, *b, mode, static_cast<float>(heatMax_->value()));
+  DifferenceResult d = compareRgbImages(*a, *b, difference_->mode(), difference_->heatMax());
   if (!d.ok) {
     result_ = {};
     fail(QString::fromStdString(d.error));
@@ -230,17 +227,7 @@ bool ComparisonDock::updateDifference() {
   }
   result_ = std::move(d);
   lastError_.clear();
-  const core::ImageComparison& m = result_.metrics;
-  metricsLabel_->setText(tr("<b>%1 vs %2</b><br>PSNR <b>%3 dB</b> · SSIM (Lab) <b>%4</b><br>"
-                            "max |error| <b>%5</b> of 255 · mean ΔE <b>%6</b> · max ΔE %7<br>"
-                            "largest pixel difference %8 (white at %9)")
-                             .arg(nameA, nameB, number(m.psnr, 2), QString::number(m.ssim, 'f', 4))
-                             .arg(m.maxAbsError).arg(number(m.meanDeltaE, 2), number(m.maxDeltaE, 1))
-                             .arg(result_.largest, 0, 'f', 1).arg(heatMax_->value(), 0, 'f', 1));
-  image_->setLabels(nameA, nameB);
-  image_->setImages(imageFromBottomUpRgb(a->pixels.data(), a->width, a->height),
-                    imageFromBottomUpRgb(b->pixels.data(), b->width, b->height),
-                    imageFromBottomUpRgb(result_.heat.data(), result_.width, result_.height));
+  difference_->showDifference(nameA, nameB, *a, *b, result_);
   emit compared(true);
   return true;
 }
@@ -261,7 +248,7 @@ bool ComparisonDock::renderReferenceNow() {
   r.camera = sides.camera;
   r.width = w;
   r.height = h;
-  r.supersample = supersample_->value();
+  r.supersample = referencePanel_->supersample();
   ModalRun run(*this,
                tr("Rendering the converged reference of the %1 side (%2×%3, %4 rays per pixel)…")
                    .arg(side == Side::Left ? tr("left") : tr("right")).arg(w).arg(h)
@@ -273,7 +260,7 @@ bool ComparisonDock::renderReferenceNow() {
   run.run([&] { result = voxlab::renderReference(scene.volume, r); });
   run.finish();
   if (result.cancelled) {
-    referenceStatus_->setText(hasReference() ? tr("Cancelled; the previous reference (%1) stays.").arg(referenceLabel_)
+    referencePanel_->setStatus(hasReference() ? tr("Cancelled; the previous reference (%1) stays.").arg(referenceLabel_)
                                              : tr("Cancelled; no reference yet."));
     return false;
   }
@@ -288,7 +275,7 @@ bool ComparisonDock::renderReferenceNow() {
                         .arg(side == Side::Left ? tr("left") : tr("right"),
                              QString::fromLatin1(core::modeName(r.side.technique.mode)))
                         .arg(w).arg(h);
-  referenceStatus_->setText(tr("Reference of %1, %2 rays per pixel, in %3 s.")
+  referencePanel_->setStatus(tr("Reference of %1, %2 rays per pixel, in %3 s.")
                                 .arg(referenceLabel_).arg(r.supersample * r.supersample)
                                 .arg(result.ms / 1000.0, 0, 'f', 1));
   if (target() == Target::LeftVsRight) {

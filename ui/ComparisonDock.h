@@ -7,6 +7,8 @@
 // the numbers do not depend on what the window last drew. Computation lives in
 // app/SideComparison.h; this class only gathers the view's state and shows the results.
 // "Error vs time…" runs the accuracy study (app/AccuracyStudy.h) on the current scene.
+// The dock composes one panel per group, each its own class: DifferencePanel, FrameTimePanel,
+// ReferencePanel, AccuracyStudyPanel and RayProbePanel; the dock runs what they ask for.
 #include <QDockWidget>
 #include <QImage>
 
@@ -19,33 +21,30 @@
 #include <mutex>
 
 #include "AccuracyStudy.h"
+#include "DifferencePanel.h"
 #include "SceneSnapshot.h"
 #include "SideComparison.h"
 
-class QCheckBox;
 class QDialog;
-class QComboBox;
-class QDoubleSpinBox;
 class QProgressDialog;
-class QLabel;
-class QPushButton;
-class QSlider;
-class QSpinBox;
 class QTimer;
 
 namespace voxlab {
 
+class AccuracyStudyPanel;
 class ComparisonImageWidget;
 class ComparisonView;
 class Document;
+class FrameTimePanel;
 class RayProbePanel;
+class ReferencePanel;
 
 class ComparisonDock : public QDockWidget {
   Q_OBJECT
 public:
   static constexpr int kDebounceMs = 300; // after the view last rendered
   static constexpr int kShowProgressAfterMs = 400; // a quick comparison shows no dialog
-  enum class Target { LeftVsRight = 0, LeftVsReference = 1, RightVsReference = 2 };
+  using Target = DifferencePanel::Target;
 
   ComparisonDock(ComparisonView* view, Document* document, QWidget* parent = nullptr);
   ~ComparisonDock() override;
@@ -68,7 +67,7 @@ public:
   void cancelAccuracyStudy() { cancelRequested_ = true; }
   const std::vector<AccuracyPoint>& accuracyPoints() const { return accuracyPoints_; }
   const QImage& accuracyPlot() const { return accuracyPlot_; }
-  QDialog* accuracyPlotDialog() const { return plotDialog_; }
+  QDialog* accuracyPlotDialog() const;
   bool saveAccuracyCsv(const QString& path);
 
   void setTarget(Target target);
@@ -82,7 +81,7 @@ public:
   const QString& lastError() const { return lastError_; }
   // A comparison, measurement, reference or study is running (on its worker thread).
   bool isBusy() const { return busy_; }
-  ComparisonImageWidget* imageWidget() const { return image_; }
+  ComparisonImageWidget* imageWidget() const { return difference_->image(); }
   RayProbePanel* probePanel() const { return probe_; }
 
 signals:
@@ -91,11 +90,6 @@ signals:
   void accuracyProgress(double fraction);
 
 private:
-  QWidget* buildCompareGroup(QWidget* parent);
-  QWidget* buildTimingGroup(QWidget* parent);
-  QWidget* buildReferenceGroup(QWidget* parent);
-  QWidget* buildAccuracyGroup(QWidget* parent);
-  void showAccuracyPlot();
   bool sideSize(int& width, int& height);
   SidesRequest sidesRequest(int width, int height, int frames) const;
   // The request on copies of the scene (kept in `keep`) that a worker may read.
@@ -105,33 +99,15 @@ private:
   void showTiming();
   void fail(const QString& why);
   void scheduleUpdate();
-  void saveSettings() const;
   QString sideName(Side side) const;
   std::string referenceKey(Side side, int width, int height) const;
 
   ComparisonView* view_;
   Document* document_;
-  QComboBox* target_;
-  QPushButton* compare_;
-  QCheckBox* auto_;
-  QComboBox* display_;
-  QSlider* swipe_;
-  QComboBox* diffMode_;
-  QDoubleSpinBox* heatMax_;
-  ComparisonImageWidget* image_;
-  QLabel* metricsLabel_;
-  QLabel* status_;
-  QSpinBox* frames_;
-  QPushButton* measure_;
-  QLabel* timing_;
-  QPushButton* referenceButton_;
-  QSpinBox* supersample_;
-  QLabel* referenceStatus_;
-  QPushButton* accuracyButton_;
-  QCheckBox* accuracyFull_;
-  QLabel* accuracyStatus_;
-  QDialog* plotDialog_ = nullptr;
-  QLabel* plotImage_ = nullptr;
+  DifferencePanel* difference_;
+  FrameTimePanel* frameTime_;
+  ReferencePanel* referencePanel_;
+  AccuracyStudyPanel* accuracy_;
   RayProbePanel* probe_;
   QTimer* debounce_;
 
