@@ -49,8 +49,8 @@ struct ReferenceRequest {
   vtkCamera* camera = nullptr;
   int width = 0;
   int height = 0;
-  int supersample = 3;      // rays per pixel along each axis
-  double stepScale = 0.125; // of the side's step
+  int supersample = core::ReferenceOptions{}.supersample; // rays per pixel along each axis
+  double stepScale = core::ReferenceOptions{}.stepScale;  // of the side's step
   std::function<bool(double)> progress; // fraction done, on the calling thread; false cancels
 };
 

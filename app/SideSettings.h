@@ -10,7 +10,8 @@ namespace voxlab {
 
 struct ShadingSettings {
   bool enabled = false;
-  double ambient = 0.1, diffuse = 0.7, specular = 0.2, specularPower = 10.0;
+  double ambient = core::kDefaultAmbient, diffuse = core::kDefaultDiffuse, specular = core::kDefaultSpecular,
+         specularPower = core::kDefaultSpecularPower;
   bool operator==(const ShadingSettings& o) const {
     return enabled == o.enabled && ambient == o.ambient && diffuse == o.diffuse &&
            specular == o.specular && specularPower == o.specularPower;

@@ -38,7 +38,8 @@ struct TransferPreset {
   std::vector<OpacityPoint> opacity;
   std::vector<OpacityPoint> gradientOpacity; // empty: no gradient-magnitude weighting
   bool shade = false;
-  double ambient = 0.1, diffuse = 0.7, specular = 0.2, specularPower = 10.0;
+  double ambient = core::kDefaultAmbient, diffuse = core::kDefaultDiffuse, specular = core::kDefaultSpecular,
+         specularPower = core::kDefaultSpecularPower;
   bool linearInterpolation = true;
   // The technique the preset carries ("technique" in JSON); empty: the view keeps its own.
   std::optional<core::RenderMode> mode;

@@ -36,7 +36,7 @@ voxlab_test(voxlab_app_tests
           app/test_gradient_histogram.cpp app/test_document.cpp app/test_accuracy_study.cpp
           app/test_bad_inputs.cpp app/test_limits.cpp app/test_async_loader.cpp
           app/test_vtk_message_capture.cpp app/test_valid_inputs.cpp
-          app/test_slice_geometry.cpp app/test_window_level.cpp app/test_view_choice.cpp
+          app/test_slice_geometry.cpp app/test_window_level.cpp app/test_view_choice.cpp app/test_defaults.cpp
           app/test_nice_ticks.cpp app/test_first_sight_looks.cpp
   LIBS voxlab_app ZLIB::ZLIB LABELS app)
 voxlab_test(voxlab_render_tests

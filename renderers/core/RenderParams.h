@@ -27,9 +27,18 @@ bool parseInterpolation(const std::string& name, Interpolation& i);
 const char* gradientFilterName(GradientFilter g);          // "central", "sobel", "derivative"
 bool parseGradientFilter(const std::string& name, GradientFilter& g);
 
+// The defaults every layer refers to rather than repeats (app/'s shading settings and presets,
+// the VTK-side Technique, the UI through them): defined once, here. The Phong coefficients are
+// doubles because app/ holds them as doubles (0.1 stays exactly 0.1 there); Lighting's floats
+// are the same numbers rounded.
+inline constexpr double kDefaultAmbient = 0.1, kDefaultDiffuse = 0.7, kDefaultSpecular = 0.2,
+                        kDefaultSpecularPower = 10.0;
+inline constexpr float kDefaultEarlyTerminationAlpha = 0.99f; // stop a ray once it is this opaque
+
 struct Lighting {
   bool shade = false; // Phong shading for iso, composite and Levoy; ignored elsewhere
-  float ambient = 0.1f, diffuse = 0.7f, specular = 0.2f, specularPower = 10.0f;
+  float ambient = static_cast<float>(kDefaultAmbient), diffuse = static_cast<float>(kDefaultDiffuse),
+        specular = static_cast<float>(kDefaultSpecular), specularPower = static_cast<float>(kDefaultSpecularPower);
 };
 
 // Levoy's gradient-magnitude opacity weighting as the course's triangle widget: the apex sits
@@ -69,7 +78,7 @@ struct RenderParams {
   Interpolation interpolation = Interpolation::Trilinear;
   double step = 1.0;          // world units between samples
   double unitDistance = 1.0;  // world length the table opacities refer to
-  float earlyTerminationAlpha = 0.99f; // stop a ray once it is this opaque (not in MIP/MinIP)
+  float earlyTerminationAlpha = kDefaultEarlyTerminationAlpha; // not in MIP/MinIP
   bool skipEmptySpace = true;
   // Accuracy knobs (issue 5). Opacity correction turns the per-unit-distance opacities into
   // per-step ones (off: the table's opacity is used per sample whatever the step, as a naive

@@ -14,6 +14,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkVolumeProperty.h>
 
+#include "core/ReferenceRender.h"
 #include "core/RenderParams.h"
 
 class vtkImageData;
@@ -42,7 +43,7 @@ struct Technique {
   bool interactiveAdjust = true;     // coarser image and step while the camera moves
   int interactiveImageFactor = 2;
   double interactiveStepFactor = 2.0;
-  float earlyTerminationAlpha = 0.99f;
+  float earlyTerminationAlpha = core::kDefaultEarlyTerminationAlpha;
   bool skipEmptySpace = true;
   int threads = 0; // our mapper's worker threads; 0: all cores
   // Cutting plane (our mapper only): the side the normal points to keeps `mode` and `front`.
@@ -65,8 +66,8 @@ struct Technique {
   // Render the converged reference image instead of the fast one (core/ReferenceRender.h):
   // slow, for the accuracy study and the window's reference button.
   bool reference = false;
-  int referenceSupersample = 3;
-  double referenceStepScale = 0.125;
+  int referenceSupersample = core::ReferenceOptions{}.supersample;
+  double referenceStepScale = core::ReferenceOptions{}.stepScale;
   std::function<double(double, double, double)> referenceField; // exact field, index space
   std::function<bool(double)> referenceProgress;                 // fraction done; false cancels
   // Settings of the side's mapper by key (MapperEntry::settings), e.g. a plugin's; a key the
