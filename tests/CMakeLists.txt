@@ -82,6 +82,10 @@ if(TARGET voxlab_plugin_aip)
 endif()
 
 # The command line, end to end.
+# --version prints project(VoxLab VERSION ...) as CMake has it (app/Version.h.in, configure_file).
+string(REPLACE "." "\\." VOXLAB_VERSION_REGEX "${PROJECT_VERSION}")
+add_test(NAME cli.version COMMAND voxlab --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^voxlab ${VOXLAB_VERSION_REGEX}\n$")
 add_test(NAME cli.info.generated COMMAND voxlab info generated:sphere:16)
 set_tests_properties(cli.info.generated PROPERTIES PASS_REGULAR_EXPRESSION "dimensions:  16 x 16 x 16")
 add_test(NAME cli.info.missing_file COMMAND voxlab info /nonexistent/volume.mhd)
