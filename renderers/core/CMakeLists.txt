@@ -8,6 +8,7 @@ add_library(voxlab_core STATIC
   ImageMetrics.cpp
   Converge.cpp
   NormalError.cpp
+  PreIntegration.cpp
   Ray.cpp
   RayCaster.cpp
   RayCasterPackets.cpp

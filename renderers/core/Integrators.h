@@ -8,5 +8,6 @@
 #include "core/integrators/Composite.h"
 #include "core/integrators/Iso.h"
 #include "core/integrators/Levoy.h"
+#include "core/integrators/PreIntegrated.h"
 #include "core/integrators/Projection.h"
 #include "core/integrators/Slicer.h"

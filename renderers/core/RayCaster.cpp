@@ -14,7 +14,9 @@ namespace voxlab::core {
 
 namespace {
 
-template <class S> SegmentFn segmentFor(RenderMode mode, bool shade) {
+template <class S> SegmentFn segmentFor(RenderMode mode, bool shade, bool preIntegrated) {
+  if (preIntegrated && mode == RenderMode::Composite)
+    return shade ? &preIntegratedSegment<S, true> : &preIntegratedSegment<S, false>;
   switch (mode) {
   case RenderMode::Slicer: return &slicerSegment<S>;
   case RenderMode::Mip: return &projectionSegment<S, true>;
@@ -85,12 +87,12 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
     default: return &linear;
     }
   }
-  SegmentFn segment(RenderMode mode, Interpolation i, bool shade) const override {
+  SegmentFn segment(RenderMode mode, Interpolation i, bool shade, bool pre) const override {
     switch (i) {
-    case Interpolation::Nearest: return segmentFor<NearestSampler<T>>(mode, shade);
-    case Interpolation::CubicBSpline: return segmentFor<CubicSampler<T, CubicKernel::BSpline>>(mode, shade);
-    case Interpolation::CatmullRom: return segmentFor<CubicSampler<T, CubicKernel::CatmullRom>>(mode, shade);
-    default: return segmentFor<BrickedSampler<T>>(mode, shade);
+    case Interpolation::Nearest: return segmentFor<NearestSampler<T>>(mode, shade, pre);
+    case Interpolation::CubicBSpline: return segmentFor<CubicSampler<T, CubicKernel::BSpline>>(mode, shade, pre);
+    case Interpolation::CatmullRom: return segmentFor<CubicSampler<T, CubicKernel::CatmullRom>>(mode, shade, pre);
+    default: return segmentFor<BrickedSampler<T>>(mode, shade, pre);
     }
   }
 };
@@ -166,6 +168,7 @@ void RayCaster::prepareSide(bool back) {
     ctx.planeA[i] = entries[i].a;
     ctx.planeRgb[i] = ten(entries[i].r) | (ten(entries[i].g) << 10) | (ten(entries[i].b) << 20);
   }
+  if (plan.preIntegrated) ctx.preIntegrated.build(p.transfer, params_.step, params_.unitDistance, params_.opacityCorrection);
   ctx.maxGradient = 0.0f;
   if (gradientsValid_ && p.mode == RenderMode::Levoy) {
     // Levoy's triangle is scaled by the largest gradient the frame can see, which depends on
@@ -341,10 +344,10 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   st_->frame.sliceCenter = geometry.worldCenter;
   st_->rays = PixelRays(geometry, bound_->dims);
   prepareSide(false);
-  st_->frontFn = bound_->segment(params_.front.mode, params_.interpolation, plan_.front.shading);
+  st_->frontFn = bound_->segment(params_.front.mode, params_.interpolation, plan_.front.shading, plan_.front.preIntegrated);
   if (plan_.cutPlane) {
     prepareSide(true);
-    st_->backFn = bound_->segment(params_.back.mode, params_.interpolation, plan_.back.shading);
+    st_->backFn = bound_->segment(params_.back.mode, params_.interpolation, plan_.back.shading, plan_.back.preIntegrated);
   }
   packets_ = preparePackets();
 }

@@ -91,6 +91,10 @@ struct RenderParams {
   // Moves every pixel's compositing samples by this fraction of the step (modulo one step), on
   // top of jitter: converging frames average images of several shifts (issue 12 item 4).
   float sampleShift = 0.0f;
+  // Composite through a pre-integrated transfer function (core/PreIntegration.h): one lookup
+  // per segment between samples instead of one point per step; scalar path, no empty-space
+  // skipping. Levoy and the other modes ignore it.
+  bool preIntegration = false;
   // Run the SIMD packet kernels where they apply (trilinear, no cutting plane); off: the
   // scalar integrators, which the tests keep as the oracle.
   bool simdKernels = true;

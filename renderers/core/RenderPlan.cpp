@@ -76,7 +76,8 @@ SidePlan planSide(const SideParams& s, const RenderParams& p) {
   out.earlyTermination = s.mode == RenderMode::Composite || s.mode == RenderMode::Levoy;
   // Brick ranges bound nearest and trilinear samples only (cubic taps reach past the cell).
   const bool bounded = p.interpolation == Interpolation::Nearest || p.interpolation == Interpolation::Trilinear;
-  out.emptySpaceSkipping = p.skipEmptySpace && bounded && s.mode != RenderMode::Slicer;
+  out.preIntegrated = p.preIntegration && s.mode == RenderMode::Composite;
+  out.emptySpaceSkipping = p.skipEmptySpace && bounded && s.mode != RenderMode::Slicer && !out.preIntegrated;
   return out;
 }
 
@@ -86,7 +87,8 @@ void describeSide(std::ostringstream& o, const char* name, const SidePlan& s, fl
   if (s.earlyTermination) o << ", early ray termination at opacity " << terminationAlpha;
   else o << ", no early termination";
   o
-    << (s.emptySpaceSkipping ? ", skips empty bricks" : "") << "\n";
+    << (s.emptySpaceSkipping ? ", skips empty bricks" : "")
+    << (s.preIntegrated ? ", pre-integrated transfer function (256x256 segment table)" : "") << "\n";
 }
 } // namespace
 

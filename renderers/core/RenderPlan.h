@@ -15,6 +15,7 @@ struct SidePlan {
   bool gradients = false;        // this side reads the gradient volume
   bool earlyTermination = false; // the ray stops at RenderParams::earlyTerminationAlpha
   bool emptySpaceSkipping = false;
+  bool preIntegrated = false; // composite through the pre-integrated table
 };
 
 struct RenderPlan {

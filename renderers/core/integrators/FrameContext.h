@@ -10,6 +10,7 @@
 #include "core/BrickGrid.h"
 #include "core/BrickedVolume.h"
 #include "core/GradientVolume.h"
+#include "core/PreIntegration.h"
 #include "core/Ray.h"
 #include "core/RenderParams.h"
 #include "core/Sampler.h"
@@ -52,6 +53,7 @@ struct FrameContext {
 struct SideContext {
   const SideParams* params = nullptr;
   TransferTable stepTable;           // opacity per sample step
+  PreIntegrationTable preIntegrated; // composite with RenderParams::preIntegration
   std::vector<std::uint8_t> visible; // per brick: can this side see anything in it
   std::vector<std::uint8_t> fineVisible; // the same per 4^3-cell block of BrickGrid's fine level
   std::vector<std::uint8_t> macroVisible; // and per 32^3-cell block of its macro level
