@@ -38,6 +38,11 @@ std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quic
     AccuracyVariant b = ours(lin, 1, "jittered");
     b.technique.jitter = true;
     v.push_back(b);
+    for (double s : {2.0, 1.0}) { // issue 12 item 3: the segment table, its build in the time
+      AccuracyVariant pre = ours(lin, s, "pre-integrated");
+      pre.technique.preIntegration = true;
+      v.push_back(pre);
+    }
     for (float et : {0.95f, 0.999f}) {
       AccuracyVariant c = ours(lin, 1, "early termination " + std::to_string(et).substr(0, 5));
       c.technique.earlyTerminationAlpha = et;
@@ -55,6 +60,12 @@ std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quic
     AccuracyVariant g = ours(lin, 1, "Sobel gradients");
     g.technique.gradientFilter = core::GradientFilter::Sobel;
     v.push_back(g);
+    // Normals from the reconstruction filter's own derivative, trilinear's and Catmull-Rom's.
+    for (core::Interpolation f : {lin, core::Interpolation::CatmullRom}) {
+      AccuracyVariant d = ours(f, 1, "filter-derivative normals");
+      d.technique.gradientFilter = core::GradientFilter::FilterDerivative;
+      v.push_back(d);
+    }
   }
   AccuracyVariant k = ours(lin, 1, "image / 2");
   k.coarsen = 2;

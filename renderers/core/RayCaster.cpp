@@ -168,7 +168,10 @@ void RayCaster::prepareSide(bool back) {
     ctx.planeA[i] = entries[i].a;
     ctx.planeRgb[i] = ten(entries[i].r) | (ten(entries[i].g) << 10) | (ten(entries[i].b) << 20);
   }
-  if (plan.preIntegrated) ctx.preIntegrated.build(p.transfer, params_.step, params_.unitDistance, params_.opacityCorrection);
+  if (plan.preIntegrated) {
+    ctx.preIntegrated.build(p.transfer, params_.step, params_.unitDistance, params_.opacityCorrection);
+    plan_.preIntegrationBuildMs = std::max(plan_.preIntegrationBuildMs, ctx.preIntegrated.lastBuildMs());
+  }
   ctx.maxGradient = 0.0f;
   if (gradientsValid_ && p.mode == RenderMode::Levoy) {
     // Levoy's triangle is scaled by the largest gradient the frame can see, which depends on

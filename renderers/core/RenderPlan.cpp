@@ -116,6 +116,8 @@ std::string RenderPlan::describe() const {
   } else {
     o << "cutting plane: off, no plane test\n";
   }
+  if (preIntegrationBuildMs >= 0.0)
+    o << "pre-integration table: 256x256, last built in " << preIntegrationBuildMs << " ms\n";
   o << "gradient volume: "
     << (gradientVolume ? (gradientFilter == GradientFilter::Sobel              ? "built (Sobel)"
                           : gradientFilter == GradientFilter::FilterDerivative ? "built (central differences, for bounds; normals from the reconstruction filter's derivative per sample)"

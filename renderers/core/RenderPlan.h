@@ -30,6 +30,9 @@ struct RenderPlan {
   bool jitter = false;
   double step = 1.0;
   float earlyTerminationAlpha = 0.99f;
+  // Filled in by RayCaster::prepare when a side pre-integrates: how long its table's last
+  // build took (it is rebuilt only when the transfer function, step or correction change).
+  double preIntegrationBuildMs = -1.0;
 
   std::string describe() const; // one line per decision
 };

@@ -155,6 +155,7 @@ core::RenderParams RayCastMapper::BuildParams(vtkVolume* vol, bool interactive) 
   p.gradientFilter = t.gradientFilter;
   p.opacityCorrection = t.opacityCorrection;
   p.jitter = t.jitter;
+  p.preIntegration = t.preIntegration;
   p.earlyTerminationAlpha = t.earlyTerminationAlpha;
   p.skipEmptySpace = t.skipEmptySpace;
   auto lighting = [this](vtkVolumeProperty* q) {

@@ -63,6 +63,7 @@ struct Technique {
   core::GradientFilter gradientFilter = core::GradientFilter::Central;
   bool opacityCorrection = true;
   bool jitter = false;
+  bool preIntegration = false; // composite through a pre-integrated table (core/PreIntegration.h)
   // Render the converged reference image instead of the fast one (core/ReferenceRender.h):
   // slow, for the accuracy study and the window's reference button.
   bool reference = false;
