@@ -24,7 +24,7 @@ namespace voxlab {
 class GpuMapper : public vtkOpenGLGPUVolumeRayCastMapper {
 public:
   static GpuMapper* New();
-  vtkTypeMacro(GpuMapper, vtkOpenGLGPUVolumeRayCastMapper);
+  vtkTypeMacro(GpuMapper, vtkOpenGLGPUVolumeRayCastMapper)
 
   // Each correction on its own (the catalogue's settings vtk_ambient and vtk_point_light set
   // them to VTK's own behaviour): true (default) corrects, false renders as VTK 9.1 ships.
