@@ -30,6 +30,7 @@ add_library(voxlab_app STATIC
   SceneSnapshot.cpp
   SideComparison.cpp
   SideSettings.cpp
+  Slab.cpp
   SliceGeometry.cpp
   SpeedBench.cpp
   SpeedReport.cpp

@@ -6,6 +6,7 @@
 #include "SampleVolumes.h"
 #include "SceneSetup.h"
 #include "Session.h"
+#include "Slab.h"
 #include "TransferPreset.h"
 #include "VolumeLoader.h"
 #include "vtk/MapperCatalog.h"
@@ -93,6 +94,8 @@ std::string renderUsage() {
          "  [--size WxH] [--azimuth DEG] [--elevation DEG] [--zoom F] [--frames N] [--series K]\n"
          "  [--mode MODE] [--right-mode MODE] [--iso V] [--shade|--no-shade] [--no-labels]\n"
          "  [--interpolation nearest|linear] [--step S] [--no-interactive]\n"
+         "  [--slab MM]   both sides render only a slab MM thick (0.5 up to the volume's extent),\n"
+         "                centred on --cut-plane's plane (without it the z plane through the centre)\n"
          "  [--cut-plane NX,NY,NZ[,OFFSET]] [--back-mode MODE] [--crop X0,X1,Y0,Y1,Z0,Z1]\n"
          "  [--print-plan] [--stats]\n"
          "usage: voxlab render --session FILE.json --out FILE.png [--size WxH]\n"
@@ -136,6 +139,14 @@ std::string parseRenderArgs(const std::vector<std::string>& args, RenderArgs& ou
     else if (f == "--mode" && (v = a.value(f))) { error = checkMode(f, *v, &left.mode); out.leftModeGiven = true; }
     else if (f == "--right-mode" && (v = a.value(f))) { error = checkMode(f, *v, &right.mode); out.rightModeGiven = true; }
     else if (f == "--back-mode" && (v = a.value(f))) error = checkMode(f, *v, &left.backMode);
+    else if (f == "--slab" && a.number(f, n)) {
+      if (!(n >= kMinSlabThickness)) {
+        char why[96];
+        std::snprintf(why, sizeof why, "--slab needs a thickness of at least %g, got %g", kMinSlabThickness, n);
+        error = why;
+      }
+      out.slab = n;
+    }
     else if (f == "--iso" && a.number(f, n)) left.front.isoValue = left.back.isoValue = static_cast<float>(n);
     else if (f == "--step" && a.number(f, n)) {
       if (n <= 0) error = "--step must be positive";
@@ -275,6 +286,20 @@ int runRenderCommand(const std::vector<std::string>& args) {
       left.planeNormal[i] = p[static_cast<std::size_t>(i)] / len;
       left.planePoint[i] = centre + offset * left.planeNormal[i];
     }
+  }
+  if (a.slab > 0) {
+    const double most = maxSlabThickness(vol.info);
+    if (a.slab > most) {
+      char why[128];
+      std::snprintf(why, sizeof why, "--slab %g is thicker than the volume's extent (%g)", a.slab, most);
+      return fail(why);
+    }
+    CutPlaneSettings plane; // z through the centre unless --cut-plane says otherwise
+    if (!a.cutPlane.empty()) {
+      plane.setNormal(a.cutPlane[0], a.cutPlane[1], a.cutPlane[2]);
+      plane.offset = a.cutPlane.size() == 4 ? a.cutPlane[3] : 0.0;
+    }
+    left.clippingPlanes = slabPlanes(plane, SlabSettings{true, a.slab}, vol.info);
   }
   const core::RenderMode rightMode = right.mode;
   right = left; // the same technique on both sides unless --right-mode says otherwise

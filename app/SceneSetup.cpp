@@ -41,6 +41,7 @@ void buildScene(const Session& session, const VolumeInfo& info, SceneSetup& setu
     t.interactiveImageFactor = s.interactiveImageFactor;
     t.interactiveStepFactor = s.interactiveStepFactor;
     t.threads = s.threads;
+    t.clippingPlanes = slabPlanes(session.plane, session.slab, info);
     t.cutPlane = session.plane.enabled;
     t.cropping = session.crop.enabled;
     std::copy(session.crop.bounds, session.crop.bounds + 6, t.croppingPlanes);

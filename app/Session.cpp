@@ -218,6 +218,7 @@ QJsonObject sessionToJson(const Session& s) {
                                      {"bounds", QJsonArray{s.crop.bounds[0], s.crop.bounds[1], s.crop.bounds[2],
                                                            s.crop.bounds[3], s.crop.bounds[4], s.crop.bounds[5]}}}}};
   if (s.camera.valid) o["camera"] = camera;
+  o["slab"] = QJsonObject{{"enabled", s.slab.enabled}, {"thickness", s.slab.thickness}};
   return o;
 }
 
@@ -308,6 +309,13 @@ bool sessionFromJson(const QByteArray& json, Session& out, QString& error) {
   if (!s.plane.setNormal(n[0], n[1], n[2])) return r.fail("plane.normal", "must not be zero");
   if (!r.ranged(plane, "offset", "plane.", s.plane.offset, -kMaxCoordinate, kMaxCoordinate)) return false;
   if (o.contains("crop") && !r.crop(o.value("crop"), s.crop)) return false; // older sessions have none
+  if (o.contains("slab")) { // older sessions have none: off
+    const QJsonObject slab = o.value("slab").toObject();
+    if (!o.value("slab").isObject()) return r.fail("slab", "must be an object");
+    if (slab.contains("enabled") && !slab.value("enabled").isBool()) return r.fail("slab.enabled", "must be true or false");
+    s.slab.enabled = slab.value("enabled").toBool(false);
+    if (!r.ranged(slab, "thickness", "slab.", s.slab.thickness, kMinSlabThickness, kMaxCoordinate)) return false;
+  }
   out = std::move(s);
   return true;
 }

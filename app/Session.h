@@ -10,6 +10,7 @@
 #include <string>
 
 #include "SideSettings.h"
+#include "Slab.h"
 #include "TransferFunction.h"
 
 namespace voxlab {
@@ -35,6 +36,7 @@ struct Session {
   std::array<SideSettings, 2> sides;              // left, right
   std::array<TransferFunction, 2> transfer;       // TransferChoice::Front, ::Back
   CutPlaneSettings plane;
+  SlabSettings slab; // around the plane; absent in older sessions: off
   CropBox crop; // absent in older sessions: off
 
   SideSettings& side(int i) { return sides[static_cast<std::size_t>(i)]; }

@@ -41,6 +41,7 @@ voxlab_test(voxlab_app_tests
   LIBS voxlab_app ZLIB::ZLIB LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
+          render/test_slab.cpp
           render/test_equal_step.cpp render/test_speed_bench.cpp render/test_async_frames.cpp render/test_crop.cpp render/test_crop_clip.cpp
           render/test_gpu_config.cpp
   LIBS voxlab_app LABELS "gl")

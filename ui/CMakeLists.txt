@@ -29,6 +29,7 @@ add_library(voxlab_ui STATIC
   RenderSettingsModes.cpp
   ScreenshotDialog.cpp
   SessionEdit.cpp
+  SlabControls.cpp
   SliceCursor.cpp
   SlicePanel.cpp
   SliceView.cpp

@@ -4,6 +4,7 @@
 #include "DockControls.h"
 #include "vtk/MapperCatalog.h"
 #include "SessionEdit.h"
+#include "SlabControls.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -68,6 +69,7 @@ CutPlaneDock::CutPlaneDock(Document* document, QUndoStack* undo, QWidget* parent
   offsetRow->addWidget(offset_);
   form->addRow(tr("Offset"), offsetRow);
   layout->addLayout(form);
+  layout->addWidget(new SlabControls(document_, undo_, body)); // thick-slab MIP/MinIP around the plane
 
   auto* sides = new QGroupBox(tr("Per side"), body);
   auto* sideForm = new QFormLayout(sides);

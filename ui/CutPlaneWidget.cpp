@@ -97,11 +97,12 @@ void CutPlaneWidget::place() {
 
 void CutPlaneWidget::follow() {
   const bool plane = shown_ && document_->hasVolume() && document_->session().plane.enabled;
+  const bool slab = shown_ && document_->hasVolume() && document_->session().slab.enabled; // every mapper clips
   bool changed = false;
   for (int i = 0; i < 2; ++i) {
     // Only where the plane cuts: a VTK mapper's view would show a plane that does nothing.
     const MapperEntry* mapper = findMapper(document_->session().sides[static_cast<std::size_t>(i)].mapper);
-    const bool on = plane && mapper && mapper->cutPlane && (i == 0 || view_->layout() == ViewLayout::SideBySide);
+    const bool on = ((plane && mapper && mapper->cutPlane) || slab) && (i == 0 || view_->layout() == ViewLayout::SideBySide);
     if (on && dragKey_ < 0) {
       const CutPlaneSettings& p = document_->session().plane;
       double c[3];

@@ -19,7 +19,7 @@ void copyPart(SessionPart part, const Session& from, Session& to) {
       to.sides[i].backTransfer = from.sides[i].backTransfer;
     }
     break;
-  case SessionPart::Plane: to.plane = from.plane; break;
+  case SessionPart::Plane: to.plane = from.plane; to.slab = from.slab; break;
   case SessionPart::Crop: to.crop = from.crop; break;
   case SessionPart::Whole: to = from; break;
   }

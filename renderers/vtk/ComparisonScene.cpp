@@ -151,6 +151,7 @@ void ComparisonScene::applySide(Side which) {
     m->SetCroppingRegionFlagsToSubVolume();
   }
   applyIsoValue(side.volume->GetProperty(), side.technique, input_);
+  applyClippingPlanes(m, side.technique);
   side.label->SetInput(describeSide(side.mapperLabel, m, side.technique, input_).c_str());
 }
 

@@ -7,6 +7,9 @@
 #include <vtkContourValues.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkSmartVolumeMapper.h>
 #include <vtkVolumeMapper.h>
@@ -68,6 +71,22 @@ bool applyTechnique(vtkVolumeMapper* mapper, const Technique& t, vtkImageData* i
     smart->SetInteractiveAdjustSampleDistances(t.interactiveAdjust ? 1 : 0);
   }
   return equivalent;
+}
+
+void applyClippingPlanes(vtkVolumeMapper* mapper, const Technique& t) {
+  if (!mapper) return;
+  if (t.clippingPlanes.empty()) {
+    if (mapper->GetClippingPlanes() && mapper->GetClippingPlanes()->GetNumberOfItems() > 0) mapper->RemoveAllClippingPlanes();
+    return;
+  }
+  vtkNew<vtkPlaneCollection> planes;
+  for (const auto& c : t.clippingPlanes) {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(c[0], c[1], c[2]);
+    plane->SetNormal(c[3], c[4], c[5]);
+    planes->AddItem(plane);
+  }
+  mapper->SetClippingPlanes(planes);
 }
 
 void applyIsoValue(vtkVolumeProperty* property, const Technique& t, vtkImageData* input) {

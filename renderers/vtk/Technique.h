@@ -46,6 +46,9 @@ struct Technique {
   float earlyTerminationAlpha = core::kDefaultEarlyTerminationAlpha;
   bool skipEmptySpace = true;
   int threads = 0; // our mapper's worker threads; 0: all cores
+  // Clipping planes (every mapper, through vtkAbstractMapper's): origin xyz then normal xyz, the
+  // half-space the normal points into is kept. The slab around the cutting plane is two.
+  std::vector<std::array<double, 6>> clippingPlanes;
   // Cutting plane (our mapper only): the side the normal points to keeps `mode` and `front`.
   bool cutPlane = false;
   double planePoint[3] = {0, 0, 0};  // world
@@ -91,6 +94,10 @@ bool applyTechnique(vtkVolumeMapper* mapper, const Technique& technique, vtkImag
 // draws nothing (measured: a blank frame). For an iso technique this sets the technique's value,
 // or the one our mapper derives (autoIsoValue), so both sides cross the same surface.
 void applyIsoValue(vtkVolumeProperty* property, const Technique& technique, vtkImageData* input);
+
+// Sets the technique's clipping planes on the mapper (replacing those it had); VTK's mappers
+// honour them natively, ours reads them as VTK's (RayCastMapperFrame).
+void applyClippingPlanes(vtkVolumeMapper* mapper, const Technique& technique);
 
 // What a side of the view shows in its corner: the mapper, the mode it actually renders and its
 // step, e.g. "VTK fixed-point CPU · composite · step 0.479". `label` is the catalogue's name.
