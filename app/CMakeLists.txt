@@ -20,6 +20,7 @@ add_library(voxlab_app STATIC
   GreyWindow.cpp
   FirstSightLooks.cpp
   LevoyFit.cpp
+  MinIpCoverage.cpp
   OffscreenRender.cpp
   ViewChoice.cpp
   SampleVolumes.cpp

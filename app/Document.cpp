@@ -1,5 +1,6 @@
 #include "Document.h"
 
+#include "MinIpCoverage.h"
 #include "TransferPreset.h"
 #include "vtk/MapperCatalog.h"
 
@@ -64,6 +65,7 @@ void Document::setPlane(const CutPlaneSettings& plane) {
 void Document::setVolume(LoadedVolume volume, const std::string& presetId) {
   volume_ = std::move(volume);
   gradientHistogram_.reset();
+  faceHistogram_.reset();
   std::optional<TransferPreset> p = presetId.empty() ? std::nullopt : lookupPreset(presetId);
   if (!p) p = defaultPresetFor(volume_.info.modality, volume_.info.range[0]);
   TransferPreset look = *p;
@@ -119,6 +121,13 @@ bool Document::fitCrop(Session& session) {
   session.crop.reset(b);
   cropWasReset_ = session.crop.enabled;
   return cropWasReset_;
+}
+
+const core::Histogram& Document::faceHistogram() {
+  if (!faceHistogram_) {
+    faceHistogram_ = std::make_unique<core::Histogram>(voxlab::faceHistogram(volume_.image, valueMin(), valueMax()));
+  }
+  return *faceHistogram_;
 }
 
 const GradientHistogram& Document::gradientHistogram() {

@@ -56,6 +56,8 @@ public:
 
   // Value x gradient-magnitude histogram of the volume, computed on first use.
   const GradientHistogram& gradientHistogram();
+  // Values on the volume's faces (MinIpCoverage.h), computed on first use.
+  const core::Histogram& faceHistogram();
 
 signals:
   void volumeChanged();
@@ -72,6 +74,7 @@ private:
   std::unique_ptr<GradientHistogram> gradientHistogram_;
   bool cropWasReset_ = false;
   FirstSightLooks firstSight_;
+  std::unique_ptr<core::Histogram> faceHistogram_;
 };
 
 } // namespace voxlab

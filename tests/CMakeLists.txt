@@ -49,7 +49,7 @@ voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp
           ui/test_slice_views.cpp ui/test_crop_box.cpp
           ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp ui/test_standard_views.cpp
-          ui/test_first_sight.cpp ui/test_async_view.cpp ui/test_converge_view.cpp
+          ui/test_first_sight.cpp ui/test_first_sight_window.cpp ui/test_async_view.cpp ui/test_converge_view.cpp
   # One label, "gl-ui": catch_discover_tests splits a list and shifts the properties after it (the
   # skip expression was lost that way); ctest -L takes a regular expression, so -L gl and -L ui
   # both still select these tests.

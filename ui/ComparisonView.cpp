@@ -2,8 +2,10 @@
 
 #include "Document.h"
 #include "DockControls.h"
+#include "MinIpCoverage.h"
 #include "OffscreenRender.h"
 #include "VtkViewport.h"
+#include "WindowLevel.h"
 #include "vtk/MapperCatalog.h"
 
 #include <QComboBox>
@@ -83,22 +85,20 @@ ComparisonView::ComparisonView(Document* document, QWidget* parent)
   connect(viewport_, &VtkViewport::frameRendered, this, &ComparisonView::updateTimes);
   connect(viewport_, &VtkViewport::interactionFinished, this, &ComparisonView::cameraMoved);
   for (int i = 0; i < 2; ++i) {
-    emptyHint_[i] = new QLabel(tr("This MinIP is empty: the smallest value on every ray is one the transfer "
-                                  "function makes transparent (here the air around the data). Use MIP, or "
-                                  "give low values some opacity."),
-                               viewport_);
+    emptyHint_[i] = new QLabel(viewport_); // text: updateEmptyHints
     emptyHint_[i]->setObjectName(i == 0 ? "leftEmptyHint" : "rightEmptyHint");
     emptyHint_[i]->setWordWrap(true);
     emptyHint_[i]->setAlignment(Qt::AlignCenter);
     emptyHint_[i]->setStyleSheet("color: #e8e8e8; background: rgba(40, 44, 52, 210); padding: 8px; border-radius: 4px;");
     emptyHint_[i]->hide();
   }
-  // The frame is looked at once the paint that showed it is over (grabbing inside it recurses).
+  // Looked at after each frame (layout changes included) and each edit of the document.
   emptyCheck_ = new QTimer(this);
   emptyCheck_->setSingleShot(true);
   emptyCheck_->setInterval(0);
   connect(emptyCheck_, &QTimer::timeout, this, &ComparisonView::updateEmptyHints);
   connect(viewport_, &VtkViewport::frameRendered, emptyCheck_, qOverload<>(&QTimer::start));
+  connect(document_, &Document::propertyChanged, emptyCheck_, qOverload<>(&QTimer::start));
   connect(document_, &Document::volumeChanged, this, &ComparisonView::onVolumeChanged);
   connect(document_, &Document::propertyChanged, this, &ComparisonView::applyDocument);
   applyDocument();
@@ -282,39 +282,24 @@ void ComparisonView::updateTimes() {
   emit frameTimesChanged(ms[0], scene_->layout() == ViewLayout::SideBySide ? ms[1] : 0.0);
 }
 
-namespace {
-// True when the middle of `side` (its centre half, clear of the labels along the bottom) has
-// hardly a pixel that differs from the background seen in its top-left corner.
-bool looksEmpty(const QImage& image, const QRect& side) {
-  constexpr int kTolerance = 12;           // 8-bit levels per channel
-  constexpr double kMaxDifferent = 0.002;  // of the pixels looked at
-  const QRect middle(side.x() + side.width() / 4, side.y() + side.height() / 4, side.width() / 2, side.height() / 2);
-  const QRgb bg = image.pixel(side.x() + 2, side.y() + 2);
-  int different = 0, looked = 0;
-  for (int y = middle.top(); y <= middle.bottom(); y += 2) {
-    for (int x = middle.left(); x <= middle.right(); x += 2, ++looked) {
-      const QRgb p = image.pixel(x, y);
-      different += std::max({std::abs(qRed(p) - qRed(bg)), std::abs(qGreen(p) - qGreen(bg)),
-                             std::abs(qBlue(p) - qBlue(bg))}) > kTolerance;
-    }
-  }
-  return looked > 0 && different <= kMaxDifferent * looked;
-}
-} // namespace
-
 void ComparisonView::updateEmptyHints() {
+  // Decided from the data (MinIpCoverage.h), for every mapper alike: a MinIP of the whole volume
+  // whose faces hold only values the transfer function hides has a transparent minimum on every ray.
   const bool both = scene_->layout() == ViewLayout::SideBySide;
-  bool minip[2];
+  const Session& session = document_->session();
+  const QString what = isCtLike(document_->volume().info) ? tr("air") : tr("background");
   for (int i = 0; i < 2; ++i) {
-    minip[i] = (i == 0 || both) && scene_->technique(static_cast<Side>(i)).mode == core::RenderMode::MinIp;
-  }
-  QImage frame;
-  if ((minip[0] || minip[1]) && document_->hasVolume()) frame = viewport_->grabFramebuffer();
-  const int half = frame.width() / 2;
-  for (int i = 0; i < 2; ++i) {
-    const QRect side = !both ? frame.rect() : i == 0 ? QRect(0, 0, half, frame.height())
-                                                     : QRect(half, 0, frame.width() - half, frame.height());
-    emptyHint_[i]->setVisible(minip[i] && !frame.isNull() && looksEmpty(frame, side));
+    const SideSettings& s = session.sides[static_cast<std::size_t>(i)];
+    const bool wholeMinIp = (i == 0 || both) && document_->hasVolume() && s.mode == core::RenderMode::MinIp &&
+                            !session.slab.enabled;
+    const bool empty = wholeMinIp && wholeVolumeMinIpIsEmpty(document_->faceHistogram(), session.tf(s.frontTransfer));
+    if (empty) {
+      emptyHint_[i]->setText(tr("MinIP of the whole volume sees only %1: the smallest value on every ray is one the "
+                                "transfer function makes transparent. Use a slab (Cutting plane dock), or give "
+                                "low values some opacity.")
+                                 .arg(what));
+    }
+    emptyHint_[i]->setVisible(empty);
   }
   placeEmptyHints();
 }

@@ -47,7 +47,7 @@ public:
   // Runs events (and renders) until every side of ours shows the current frame, full at rest
   // (coarse while a control is dragged); false after timeoutMs.
   bool waitForFullFrames(int timeoutMs);
-  // The note over a side whose MinIP came out empty (hidden otherwise), for the tests.
+  // The note over a side whose MinIP of the whole volume is empty (hidden otherwise), for the tests.
   QLabel* emptyHint(Side side) const { return emptyHint_[static_cast<int>(side)]; }
 
 signals:
@@ -65,7 +65,7 @@ private:
   QComboBox* makeModeCombo(Side side);
   void updateModeHint(Side side);
   void updateThreadHint(Side side); // tooltips: does this side render on the UI thread?
-  void updateEmptyHints(); // after a frame: a MinIP side that shows nothing says why
+  void updateEmptyHints(); // a MinIP side that can show nothing says why
   void placeEmptyHints();
 
 protected:

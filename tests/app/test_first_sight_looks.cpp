@@ -5,6 +5,7 @@
 #include "FirstSightLooks.h"
 #include "GreyWindow.h"
 #include "LevoyFit.h"
+#include "MinIpCoverage.h"
 #include "WindowLevel.h"
 
 #include <catch2/catch.hpp>
@@ -221,4 +222,31 @@ TEST_CASE("the document fits Levoy's triangle when Levoy is chosen and nobody pl
   s.side(0).mode = core::RenderMode::Levoy;
   doc.setSession(s);
   CHECK(doc.session().sides[0].front.levoyBase == 80.0f);
+}
+
+TEST_CASE("a MinIP of the whole volume is empty when its faces hold only values the function hides", "[app][first-sight][minip]") {
+  // A sphere of 100 in 0: every face voxel is 0.
+  vtkSmartPointer<vtkImageData> image = sphere(20, 6, 100.0f, false);
+  const core::Histogram faces = faceHistogram(image, 0.0, 100.0);
+  std::uint64_t total = 0;
+  for (auto c : faces.counts) total += c;
+  CHECK(total == 20u * 20 * 20 - 18u * 18 * 18); // each face voxel once
+  CHECK(faces.counts[0] == total);
+
+  const TransferFunction window = greyWindowTransfer(WindowLevel{50, 75}, 0.0, 100.0); // hides below 50
+  CHECK_THAT(lowestVisibleValue(window), WithinAbs(50.0 + kTransparentOpacity * kOpacityRiseShare * 50, 1e-9));
+  CHECK(visibleFaceShare(faces, window) == 0.0);
+  CHECK(wholeVolumeMinIpIsEmpty(faces, window));
+
+  TransferFunction air = window;
+  air.insertOpacity({0.0, 0.5}); // the background shows: every ray's minimum is visible
+  CHECK(visibleFaceShare(faces, air) == 1.0);
+  CHECK_FALSE(wholeVolumeMinIpIsEmpty(faces, air));
+
+  // A ramp's faces hold every value: its MinIP shows it except on the x = 0 face (value 0, hidden).
+  LoadResult ramp = loadVolume("generated:ramp:16");
+  REQUIRE(ramp.ok);
+  const core::Histogram rampFaces = faceHistogram(ramp.volume.image, 0.0, 1.0);
+  CHECK_THAT(visibleFaceShare(rampFaces, TransferFunction(0.0, 1.0)), WithinAbs(1.0 - 256.0 / (16 * 16 * 16 - 14 * 14 * 14), 1e-12));
+  CHECK_FALSE(wholeVolumeMinIpIsEmpty(rampFaces, TransferFunction(0.0, 1.0)));
 }

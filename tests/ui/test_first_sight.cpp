@@ -1,5 +1,6 @@
 // First sight (issue 11, item 3, the window's part): a preset sets the whole technique, and a
-// MinIP that comes out empty says why in the view instead of looking broken.
+// MinIP that can show nothing (decided from the data: MinIpCoverage.h) says why in the view
+// instead of looking broken.
 #include "ComparisonView.h"
 #include "Document.h"
 #include "MainWindow.h"
@@ -98,7 +99,7 @@ TEST_CASE("a MinIP whose every ray is transparent says so in the view", "[ui][gl
   window.document()->setTransfer(TransferChoice::Front, clear);
   window.document()->setTransfer(TransferChoice::Back, clear);
   REQUIRE(waitUntil([&] { return left->isVisible() && right->isVisible(); }));
-  CHECK(left->text().contains("MinIP is empty"));
+  CHECK(left->text().contains("MinIP of the whole volume sees only background"));
   CHECK(left->text().contains("transparent"));
   CHECK(left->geometry().right() <= view->viewport()->width() / 2);  // over its own side
   CHECK(right->geometry().left() >= view->viewport()->width() / 2);
@@ -122,9 +123,10 @@ TEST_CASE("the head CT's MinIP is empty and says why", "[ui][gl][first-sight][da
   testing::app();
   WindowOptions o = testing::cpuWindowOptions();
   o.leftMode = o.rightMode = "minip";
-  o.rightMapper = "fixedpoint"; // VTK's mapper too: the note comes from the image, not the mapper
+  o.rightMapper = "fixedpoint"; // VTK's mapper too: the note comes from the data, not the mapper
   MainWindow window(o);
   showActive(window, {800, 500}, ct);
   REQUIRE(waitUntil([&] { return window.view()->emptyHint(Side::Left)->isVisible() &&
                                  window.view()->emptyHint(Side::Right)->isVisible(); }));
+  CHECK(window.view()->emptyHint(Side::Left)->text().contains("sees only air"));
 }
