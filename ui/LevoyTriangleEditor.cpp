@@ -1,5 +1,7 @@
 #include "LevoyTriangleEditor.h"
 
+#include "AxisTicks.h"
+
 #include <QMouseEvent>
 #include <QPainter>
 
@@ -22,6 +24,7 @@ void LevoyTriangleEditor::setHistogram(const GradientHistogram& h, double lo, do
   lo_ = lo;
   hi_ = hi > lo ? hi : lo + 1.0;
   image_ = QImage();
+  gradientMax_ = h.empty() ? 0.0 : h.gradientMax;
   if (!h.empty()) {
     image_ = QImage(h.valueBins, h.gradientBins, QImage::Format_Grayscale8);
     const double peak = std::log1p(static_cast<double>(*std::max_element(h.counts.begin(), h.counts.end())));
@@ -44,7 +47,37 @@ void LevoyTriangleEditor::setTriangle(double base, double radiusFraction, const 
   update();
 }
 
-QRectF LevoyTriangleEditor::plotRect() const { return QRectF(rect()).adjusted(kMargin, kMargin, -kMargin, -kMargin); }
+double LevoyTriangleEditor::plotHeight() const {
+  return std::max(1.0, height() - 2 * kMargin - kTickLength - QFontMetricsF(font()).height());
+}
+
+std::vector<Tick> LevoyTriangleEditor::gradientTicks() const {
+  if (!(gradientMax_ > 0.0)) return {};
+  return verticalTicks(QFontMetricsF(font()), 0.0, gradientMax_, plotHeight());
+}
+
+QRectF LevoyTriangleEditor::plotRect() const {
+  // Left of the plot the gradient labels (as wide as the widest), below it the value labels.
+  const QFontMetricsF fm(font());
+  double labels = 0.0;
+  for (const Tick& t : gradientTicks()) labels = std::max(labels, fm.horizontalAdvance(QString::fromStdString(t.label)));
+  const double left = kMargin + (labels > 0 ? labels + kTickLength + 1 : 0.0);
+  return QRectF(left, kMargin, std::max(1.0, width() - left - kMargin), plotHeight());
+}
+
+std::vector<Tick> LevoyTriangleEditor::valueTicks() const {
+  return horizontalTicks(QFontMetricsF(font()), lo_, hi_, plotRect().width());
+}
+
+QRectF LevoyTriangleEditor::valueLabelRect(const Tick& tick) const {
+  const QRectF plot = plotRect();
+  return horizontalLabelRect(QFontMetricsF(font()), tick, plot.left(), plot.bottom());
+}
+
+QRectF LevoyTriangleEditor::gradientLabelRect(const Tick& tick) const {
+  const QRectF plot = plotRect();
+  return verticalLabelRect(QFontMetricsF(font()), tick, plot.left() - kTickLength - 1, plot.bottom());
+}
 
 double LevoyTriangleEditor::xOf(double value) const {
   const QRectF p = plotRect();
@@ -81,7 +114,19 @@ void LevoyTriangleEditor::paintEvent(QPaintEvent*) {
   p.drawPolygon(QPolygonF({apex, right, left}));
   p.setBrush(Qt::white);
   for (const QPointF& handle : {apex, right, left}) p.drawEllipse(handle, 4, 4);
+  // The axes: marks outside the plot, labels beyond them.
   p.setPen(Qt::lightGray);
+  p.setBrush(Qt::NoBrush);
+  for (const Tick& t : valueTicks()) {
+    const double x = plot.left() + t.position;
+    p.drawLine(QPointF(x, plot.bottom()), QPointF(x, plot.bottom() + kTickLength));
+    p.drawText(valueLabelRect(t), Qt::AlignCenter, QString::fromStdString(t.label));
+  }
+  for (const Tick& t : gradientTicks()) {
+    const double y = plot.bottom() - t.position;
+    p.drawLine(QPointF(plot.left() - kTickLength, y), QPointF(plot.left(), y));
+    p.drawText(gradientLabelRect(t), Qt::AlignRight | Qt::AlignVCenter, QString::fromStdString(t.label));
+  }
   p.drawText(plot.adjusted(4, 2, -4, -2), Qt::AlignTop | Qt::AlignLeft, tr("|∇f|"));
   p.drawText(plot.adjusted(4, 2, -4, -2), Qt::AlignBottom | Qt::AlignRight, tr("value"));
 }

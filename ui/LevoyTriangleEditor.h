@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include "GradientHistogram.h"
+#include "NiceTicks.h"
 #include "vtk/Technique.h"
 
 namespace voxlab {
@@ -22,6 +23,12 @@ public:
 
   QPointF apexPos() const;
   QPointF rightCornerPos() const;
+  // The axes: values along the bottom, gradient magnitudes (0 .. the histogram's largest) up the
+  // left, round numbers whose labels never overlap, and where each label is drawn.
+  std::vector<Tick> valueTicks() const;
+  std::vector<Tick> gradientTicks() const;
+  QRectF valueLabelRect(const Tick& tick) const;
+  QRectF gradientLabelRect(const Tick& tick) const;
 
   QSize sizeHint() const override { return {320, 200}; }
   QSize minimumSizeHint() const override { return {160, 100}; }
@@ -39,11 +46,13 @@ protected:
 private:
   enum class Drag { None, Apex, Radius };
   QRectF plotRect() const;
+  double plotHeight() const; // what the axes leave of the widget's height
   double valueAt(double px) const;
   double xOf(double value) const;
 
   QImage image_; // log counts, one pixel per bin
   double lo_ = 0.0, hi_ = 1.0;
+  double gradientMax_ = 0.0; // 0: no histogram, no gradient axis
   double base_ = 0.5, radius_ = 0.05;
   Rgb color_{1, 1, 1};
   double opacity_ = 0.5;

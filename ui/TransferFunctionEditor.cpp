@@ -1,5 +1,7 @@
 #include "TransferFunctionEditor.h"
 
+#include "AxisTicks.h"
+
 #include <QColorDialog>
 #include <QKeyEvent>
 #include <QLinearGradient>
@@ -55,7 +57,9 @@ void TransferFunctionEditor::select(PointKind kind, int index) {
 }
 
 QRectF TransferFunctionEditor::plotRect() const {
-  return QRectF(kMargin, kMargin, width() - 2 * kMargin, height() - 3 * kMargin - kBarHeight);
+  // Below the bar: the tick marks and one line of value labels.
+  const double axis = kTickLength + QFontMetricsF(font()).height();
+  return QRectF(kMargin, kMargin, width() - 2 * kMargin, height() - 3 * kMargin - kBarHeight - axis);
 }
 
 QRectF TransferFunctionEditor::barRect() const {
@@ -82,6 +86,15 @@ QPointF TransferFunctionEditor::opacityPointPos(double x, double a) const {
 QPointF TransferFunctionEditor::colorPointPos(double x) const {
   const QRectF b = barRect();
   return {b.left() + (x - tf_.lo()) / (tf_.hi() - tf_.lo()) * b.width(), b.center().y()};
+}
+
+std::vector<Tick> TransferFunctionEditor::valueTicks() const {
+  return horizontalTicks(QFontMetricsF(font()), tf_.lo(), tf_.hi(), barRect().width());
+}
+
+QRectF TransferFunctionEditor::valueLabelRect(const Tick& tick) const {
+  const QRectF bar = barRect();
+  return horizontalLabelRect(QFontMetricsF(font()), tick, bar.left(), bar.bottom());
 }
 
 int TransferFunctionEditor::hitOpacity(const QPointF& pos) const {
@@ -158,6 +171,17 @@ void TransferFunctionEditor::paintEvent(QPaintEvent*) {
     p.setPen(QPen(selected ? palette().highlight().color() : palette().text().color(), selected ? 2.0 : 1.0));
     p.setBrush(toColor(c));
     p.drawPolygon(marker);
+  }
+  // The value axis: marks under the bar, faint lines across the plot, labels below.
+  QColor grid = palette().mid().color();
+  grid.setAlpha(90);
+  for (const Tick& t : valueTicks()) {
+    const double x = bar.left() + t.position;
+    p.setPen(QPen(grid, 1.0));
+    p.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
+    p.setPen(palette().text().color());
+    p.drawLine(QPointF(x, bar.bottom()), QPointF(x, bar.bottom() + kTickLength));
+    p.drawText(valueLabelRect(t), Qt::AlignCenter, QString::fromStdString(t.label));
   }
   p.setPen(palette().text().color());
   p.drawText(plot.adjusted(4, 2, -4, -2), Qt::AlignTop | Qt::AlignRight, log_ ? tr("log count") : tr("count"));

@@ -6,6 +6,7 @@
 // says so through `edited`; the dock turns that into undoable document edits.
 #include <QWidget>
 
+#include "NiceTicks.h"
 #include "TransferFunction.h"
 #include "core/Histogram.h"
 
@@ -31,6 +32,10 @@ public:
   // Widget positions of a data value / opacity, for tests and the numeric entry.
   QPointF opacityPointPos(double x, double a) const;
   QPointF colorPointPos(double x) const;
+  // The value axis under the colour bar: round values whose labels never overlap, and where
+  // each label is drawn (widget coordinates).
+  std::vector<Tick> valueTicks() const;
+  QRectF valueLabelRect(const Tick& tick) const;
 
   QSize sizeHint() const override { return {320, 180}; }
   QSize minimumSizeHint() const override { return {160, 110}; }
