@@ -244,7 +244,7 @@ void RayCaster::prepareSide(bool back) {
   }
   // Only the packet kernels read the micro level (no cut plane, trilinear, SIMD on).
   const bool packets = !plan_.cutPlane && params_.simdKernels && params_.interpolation == Interpolation::Trilinear &&
-                       params_.gradientFilter != GradientFilter::FilterDerivative;
+                       params_.gradientFilter != GradientFilter::FilterDerivative && !params_.shadeAtVoxels;
   mix(&packets, sizeof packets);
   if (key == ctx.visibilityKey && !ctx.visible.empty()) return;
   ctx.visibilityKey = key;
@@ -338,6 +338,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   st_->frame.unitDistance = params_.unitDistance;
   st_->frame.opacityCorrection = params_.opacityCorrection;
   st_->frame.filterDerivative = params_.gradientFilter == GradientFilter::FilterDerivative;
+  st_->frame.shadeAtVoxels = params_.shadeAtVoxels;
   for (int i = 0; i < 3; ++i) st_->frame.dims[i] = bound_->dims[i];
   // The slicer's plane: through the volume centre, facing the camera along the centre ray.
   const Ray centre = pixelRay(geometry, geometry.viewportWidth / 2 - geometry.originX,

@@ -23,7 +23,8 @@ bool isProjection(RenderMode m) { return m == RenderMode::Mip || m == RenderMode
 bool RayCaster::preparePackets() {
   const SideParams& side = params_.front;
   if (!params_.simdKernels || plan_.cutPlane || params_.interpolation != Interpolation::Trilinear ||
-      !packetMode(side.mode) || params_.gradientFilter == GradientFilter::FilterDerivative || plan_.front.preIntegrated) {
+      !packetMode(side.mode) || params_.gradientFilter == GradientFilter::FilterDerivative || plan_.front.preIntegrated ||
+      params_.shadeAtVoxels) {
     return false;
   }
   kernels::KernelFrame& k = st_->kernel;

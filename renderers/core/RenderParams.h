@@ -95,6 +95,10 @@ struct RenderParams {
   // per segment between samples instead of one point per step; scalar path, no empty-space
   // skipping. Levoy and the other modes ignore it.
   bool preIntegration = false;
+  // Light each of the sample's cell corners with its voxel's normal and interpolate the light
+  // (VTK's fixed-point mapper shades encoded normals this way), instead of lighting the
+  // interpolated normal. Scalar path; the accuracy study's ablation knob (issue 12 item 1).
+  bool shadeAtVoxels = false;
   // Run the SIMD packet kernels where they apply (trilinear, no cutting plane); off: the
   // scalar integrators, which the tests keep as the oracle.
   bool simdKernels = true;

@@ -63,8 +63,15 @@ struct HeadlightShader {
   }
   // Float version for the sample loops.
   [[gnu::always_inline]] inline Rgb shade(const float normal[3], const float toEye[3], Rgb c) const {
+    float f, spec;
+    factors(normal, toEye, f, spec);
+    return apply(c, f, spec);
+  }
+  // The two numbers shading reduces to: colour factor (ambient + diffuse) and added highlight.
+  [[gnu::always_inline]] inline void factors(const float normal[3], const float toEye[3], float& f, float& spec) const {
     const float len2 = normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2];
-    float diffuse = 1.0f, spec = 0.0f;
+    float diffuse = 1.0f;
+    spec = 0.0f;
     constexpr float kFlat2 = static_cast<float>(kFlatGradient * kFlatGradient);
     if (len2 > kFlat2) {
       const float ndote = normal[0] * toEye[0] + normal[1] * toEye[1] + normal[2] * toEye[2];
@@ -73,7 +80,9 @@ struct HeadlightShader {
       diffuse = ndotl;
       spec = lighting.specular * highlight(ndotl);
     }
-    const float f = lighting.ambient + lighting.diffuse * diffuse;
+    f = lighting.ambient + lighting.diffuse * diffuse;
+  }
+  static Rgb apply(Rgb c, float f, float spec) {
     return {std::min(1.0f, c.r * f + spec), std::min(1.0f, c.g * f + spec), std::min(1.0f, c.b * f + spec)};
   }
 };

@@ -105,3 +105,31 @@ TEST_CASE("the ray caster shades with the filter's derivative when asked", "[cor
   CHECK(maxDiff(rampCentral, rampDerivative) <= 1);
   CHECK(maxDiff(render(blobs(), GradientFilter::Central), render(blobs(), GradientFilter::FilterDerivative)) > 2);
 }
+
+TEST_CASE("lighting at the voxels equals lighting the normal where the normal is constant", "[core][normals][shade-voxels]") {
+  // On the ramp every voxel has the normal (1, 2, 3): lighting the 8 corners and interpolating
+  // is lighting that normal, so the images agree within one LSB; on the blobs the corners'
+  // normals differ and so does the light.
+  RenderParams p = busyScene();
+  p.plane.enabled = false;
+  auto render = [&](const Grid<float>& grid, bool atVoxels, const TransferTable& t) {
+    RayCaster rc;
+    bind(rc, grid);
+    RenderParams q = p;
+    q.shadeAtVoxels = atVoxels;
+    q.front.transfer = t;
+    rc.prepare(q, rotatedView(grid.dims, 48, 40));
+    return renderWhole(rc, 48, 40);
+  };
+  auto maxDiff = [](const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+    int worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+    return worst;
+  };
+  const Grid<float> ramp = rampGrid();
+  const TransferTable rampTable = makeTable(0.0, 100.0, 256, [](double v) { return Rgba{0.9f, 0.8f, 0.7f, v > 20 ? 0.05f : 0.0f}; });
+  const auto a = render(ramp, false, rampTable), b = render(ramp, true, rampTable);
+  CHECK(coveredPixels(a) > 100);
+  CHECK(maxDiff(a, b) <= 1);
+  CHECK(maxDiff(render(blobs(), false, p.front.transfer), render(blobs(), true, p.front.transfer)) > 2);
+}

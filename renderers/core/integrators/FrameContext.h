@@ -42,6 +42,7 @@ struct FrameContext {
   double unitDistance = 1.0;
   bool opacityCorrection = true;
   bool filterDerivative = false; // normals from the sampler's own derivative (GradientFilter)
+  bool shadeAtVoxels = false;    // light the cell's corners and interpolate (RenderParams)
   // Towards the light: VTK's default light is a directional headlight, so one direction for
   // the frame, the camera axis reversed (the view direction is taken as the same, H = L).
   float toLight[3] = {0, 0, 1};
@@ -102,6 +103,25 @@ template <class S, bool Shade>
 [[gnu::always_inline]] inline Rgb shaded(const S& s, const FrameContext& f, const SideContext& sc,
                                          const Ray& ray, const Cell& cell, Rgb c) {
   if constexpr (Shade) {
+    if (f.shadeAtVoxels) { // the corners' light, trilinearly weighted
+      const float* m = f.normalFromIndexF;
+      float lit = 0.0f, added = 0.0f;
+      for (int k = 0; k < 8; ++k) {
+        const int dx = k & 1, dy = (k >> 1) & 1, dz = (k >> 2) & 1;
+        const float w = (dx ? cell.fx : 1.0f - cell.fx) * (dy ? cell.fy : 1.0f - cell.fy) * (dz ? cell.fz : 1.0f - cell.fz);
+        if (w == 0.0f) continue;
+        const Gradient gi = f.gradients->at(std::min(cell.i + dx, f.dims[0] - 1), std::min(cell.j + dy, f.dims[1] - 1),
+                                            std::min(cell.k + dz, f.dims[2] - 1));
+        const float n[3] = {m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, m[3] * gi.x + m[4] * gi.y + m[5] * gi.z,
+                            m[6] * gi.x + m[7] * gi.y + m[8] * gi.z};
+        float fk, sk;
+        sc.shader.factors(n, f.toLight, fk, sk);
+        lit += w * fk;
+        added += w * sk;
+      }
+      (void)ray;
+      return HeadlightShader::apply(c, lit, added);
+    }
     const Gradient gi = gradientAt(f, s, cell);
     const float* m = f.normalFromIndexF;
     const float n[3] = {m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, m[3] * gi.x + m[4] * gi.y + m[5] * gi.z,
