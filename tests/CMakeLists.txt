@@ -50,6 +50,7 @@ voxlab_test(voxlab_ui_tests
           ui/test_slice_views.cpp ui/test_crop_box.cpp
           ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp ui/test_standard_views.cpp
           ui/test_first_sight.cpp ui/test_first_sight_window.cpp ui/test_async_view.cpp ui/test_converge_view.cpp
+          ui/test_view_overlays.cpp
   # One label, "gl-ui": catch_discover_tests splits a list and shifts the properties after it (the
   # skip expression was lost that way); ctest -L takes a regular expression, so -L gl and -L ui
   # both still select these tests.

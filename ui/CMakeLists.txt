@@ -36,6 +36,7 @@ add_library(voxlab_ui STATIC
   TransferFunctionDock.cpp
   TransferFunctionEditor.cpp
   ViewLayoutArea.cpp
+  ViewOverlays.cpp
   VtkViewport.cpp)
 target_include_directories(voxlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(voxlab_ui

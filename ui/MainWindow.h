@@ -31,6 +31,7 @@ class LevoyDock;
 class RenderSettingsDock;
 class TransferFunctionDock;
 class ViewLayoutArea;
+class ViewOverlays;
 
 // What to do with the session a viewer left behind when it did not close normally.
 enum class RestoreChoice { Ask, Restore, Discard };
@@ -62,6 +63,7 @@ public:
   void openDefault();
   ComparisonView* view() const { return view_; }
   ViewLayoutArea* layoutArea() const { return layoutArea_; } // the 3D views and the slice views
+  ViewOverlays* overlays() const { return overlays_; }       // marker and legend of the 3D views
   Document* document() const { return document_; }
   QUndoStack* undoStack() const { return undo_; }
   TransferFunctionDock* transferDock() const { return tfDock_; }
@@ -123,6 +125,7 @@ private:
   AsyncLoader* loader_;
   ComparisonView* view_;
   ViewLayoutArea* layoutArea_;
+  ViewOverlays* overlays_ = nullptr;
   InfoDock* info_;
   QUndoStack* undo_;
   TransferFunctionDock* tfDock_ = nullptr;

@@ -16,6 +16,7 @@
 #include "TransferFunctionDock.h"
 #include "TransferPreset.h"
 #include "ViewLayoutArea.h"
+#include "ViewOverlays.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -149,6 +150,9 @@ void MainWindow::buildMenus() {
   connect(document_, &Document::propertyChanged, shading, [this, shading] {
     shading->setChecked(document_->session().sides[0].shading.enabled);
   });
+  // The orientation marker and colour legend of the 3D views (O, C) and the standard-views tool bar.
+  overlays_ = new ViewOverlays(document_, view_, options_.screenshot.isEmpty(), this);
+  overlays_->addActions(viewMenu, this);
 
   presetMenu_ = menuBar()->addMenu(tr("&Presets"));
   presetGroup_ = new QActionGroup(this);
@@ -249,6 +253,7 @@ void MainWindow::showShortcuts() {
          "<tr><td>Ctrl+Z, Ctrl+Shift+Z</td><td>undo, redo transfer-function and plane edits</td></tr>"
          "<tr><td>Ctrl+3 … Ctrl+8</td><td>show or hide the docks (Ctrl+8: comparison)</td></tr>"
          "<tr><td>P</td><td>show or hide the cutting-plane widget (drag the plane or its arrow)</td></tr>"
+         "<tr><td>O / C</td><td>orientation marker / colour legend in the 3D views on or off</td></tr>"
          "<tr><td>B / Shift+B</td><td>crop box on or off (drag its handles) / reset the crop to the whole volume</td></tr>"
          "</table>"));
 }

@@ -2,6 +2,7 @@
 // Shared set-up of the UI smoke tests: one QApplication in test mode (the user's settings stay
 // out of it), waiting on signals, and image measures.
 #include "MainWindow.h"
+#include "ViewOverlays.h"
 #include "VtkViewport.h"
 
 #include <QApplication>
@@ -24,6 +25,10 @@ inline QApplication& app() {
     VtkViewport::setDefaultSurfaceFormat();
     auto* a = new QApplication(argc, argv);
     QApplication::setOrganizationName("VoxLabTests");
+    // The 3D views' marker and legend would count as image content in the tests that measure
+    // the volume's pixels (is it blank, does it match the headless render): off unless a test
+    // turns them on (test_view_overlays.cpp).
+    ViewOverlays::setShownByDefault(false);
     return a;
   }();
   return *instance;
