@@ -60,6 +60,12 @@ std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quic
     AccuracyVariant g = ours(lin, 1, "Sobel gradients");
     g.technique.gradientFilter = core::GradientFilter::Sobel;
     v.push_back(g);
+    // Light at the voxels, interpolated, as VTK's fixed-point mapper does (issue 12 item 1).
+    for (double s : {1.0, 0.5}) {
+      AccuracyVariant sv = ours(lin, s, "lit at voxels");
+      sv.technique.shadeAtVoxels = true;
+      v.push_back(sv);
+    }
     // Normals from the reconstruction filter's own derivative, trilinear's and Catmull-Rom's.
     for (core::Interpolation f : {lin, core::Interpolation::CatmullRom}) {
       AccuracyVariant d = ours(f, 1, "filter-derivative normals");

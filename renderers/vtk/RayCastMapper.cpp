@@ -156,6 +156,7 @@ core::RenderParams RayCastMapper::BuildParams(vtkVolume* vol, bool interactive) 
   p.opacityCorrection = t.opacityCorrection;
   p.jitter = t.jitter;
   p.preIntegration = t.preIntegration;
+  p.shadeAtVoxels = t.shadeAtVoxels;
   p.earlyTerminationAlpha = t.earlyTerminationAlpha;
   p.skipEmptySpace = t.skipEmptySpace;
   auto lighting = [this](vtkVolumeProperty* q) {

@@ -67,6 +67,7 @@ struct Technique {
   bool opacityCorrection = true;
   bool jitter = false;
   bool preIntegration = false; // composite through a pre-integrated table (core/PreIntegration.h)
+  bool shadeAtVoxels = false;  // light the cell's corners and interpolate (core::RenderParams)
   // Render the converged reference image instead of the fast one (core/ReferenceRender.h):
   // slow, for the accuracy study and the window's reference button.
   bool reference = false;
