@@ -33,9 +33,13 @@ void Document::adaptToModes(const Session& before, Session& next) {
   firstSight_.adapt(before, next, volume_.info, [this]() -> const GradientHistogram& { return gradientHistogram(); });
 }
 
-void Document::setSession(const Session& session) {
+void Document::setSession(const Session& session, bool asGiven) {
   Session next = session;
-  adaptToModes(session_, next);
+  if (asGiven) {
+    firstSight_.sessionApplied();
+  } else {
+    adaptToModes(session_, next);
+  }
   session_ = next;
   rebuild();
   emit propertyChanged();

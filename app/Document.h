@@ -35,7 +35,8 @@ public:
 
   // The settings being edited. Camera and source are filled in by whoever saves.
   const Session& session() const { return session_; }
-  void setSession(const Session& session);
+  // `asGiven` (a saved session opened): no first-sight default replaces anything in it.
+  void setSession(const Session& session, bool asGiven = false);
   void setSide(int side, const SideSettings& settings);
   void setTransfer(TransferChoice which, const TransferFunction& tf);
   void setPlane(const CutPlaneSettings& plane);

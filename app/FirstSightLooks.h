@@ -23,6 +23,8 @@ public:
   // switches on. `histogram` is called only when a side needs the Levoy fit.
   void adapt(const Session& before, Session& after, const VolumeInfo& info,
              const std::function<const GradientHistogram&()>& histogram);
+  // A session applied as given (a saved one opened): its functions count as the user's.
+  void sessionApplied() { slot_[0] = slot_[1] = Slot{}; }
   // As adapt() from a session whose sides are all composite: the volume just loaded.
   void adaptLoaded(Session& session, const VolumeInfo& info, const std::function<const GradientHistogram&()>& histogram);
 

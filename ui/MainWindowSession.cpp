@@ -130,7 +130,7 @@ void MainWindow::applySession(const Session& session) {
   s.source = document_->volume().source;
   // A session's crop box applies only where it fits this volume (an older session has none).
   if (document_->fitCrop(s)) statusBar()->showMessage(tr("The session's crop box does not fit this volume: reset"), 8000);
-  document_->setSession(s);
+  document_->setSession(s, true); // as saved: no first-sight default replaces its functions
   undo_->clear();
   view_->setLayout(s.sideBySide ? ViewLayout::SideBySide : ViewLayout::Single);
   for (QAction* a : findChildren<QAction*>()) {

@@ -189,6 +189,14 @@ TEST_CASE("the document gives a projection the data's grey window, and only wher
     switchTo(0, core::RenderMode::Mip);
     CHECK(doc.session().tf(TransferChoice::Front) == mip);
   }
+  SECTION("a saved session applies as given: its function stays, then and on later mode changes") {
+    Session saved = doc.session();
+    saved.side(0).mode = core::RenderMode::Mip; // saved with the preset's function
+    doc.setSession(saved, true);
+    CHECK(doc.session().tf(TransferChoice::Front) == preset);
+    switchTo(1, core::RenderMode::MinIp);
+    CHECK(doc.session().tf(TransferChoice::Front) == preset);
+  }
   SECTION("a volume loaded while a side is in MIP opens with its window") {
     switchTo(0, core::RenderMode::Mip);
     LoadResult again = loadVolume("generated:ramp:32");
