@@ -21,8 +21,7 @@ core::Histogram faceHistogram(vtkImageData* image, double lo, double hi, int bin
   image->GetDimensions(d);
   if (d[0] <= 0 || d[1] <= 0 || d[2] <= 0) return h;
   const double width = h.binWidth();
-  auto add = [&](vtkIdType i) {
-    const double v = a->GetComponent(i, 0);
+  auto add = [&](double v) {
     if (!std::isfinite(v)) {
       ++h.nonFinite;
       return;
@@ -31,18 +30,14 @@ core::Histogram faceHistogram(vtkImageData* image, double lo, double hi, int bin
     ++h.counts[static_cast<std::size_t>(std::clamp(b, 0.0, static_cast<double>(h.counts.size() - 1)))];
   };
   const vtkIdType nx = d[0], ny = d[1], nz = d[2];
-  for (vtkIdType z = 0; z < nz; ++z) {
-    for (vtkIdType y = 0; y < ny; ++y) {
-      const bool face = z == 0 || z == nz - 1 || y == 0 || y == ny - 1;
-      const vtkIdType row = (z * ny + y) * nx;
-      if (face) {
-        for (vtkIdType x = 0; x < nx; ++x) add(row + x);
-      } else {
-        add(row);
-        if (nx > 1) add(row + nx - 1);
-      }
-    }
-  }
+  auto at = [&](vtkIdType x, vtkIdType y, vtkIdType z) { return a->GetComponent((z * ny + y) * nx + x, 0); };
+  auto line = [&](double first, double last) { add(std::isnan(first) || std::isnan(last) ? first + last : std::min(first, last)); };
+  for (vtkIdType z = 0; z < nz; ++z)
+    for (vtkIdType y = 0; y < ny; ++y) line(at(0, y, z), at(nx - 1, y, z));
+  for (vtkIdType z = 0; z < nz; ++z)
+    for (vtkIdType x = 0; x < nx; ++x) line(at(x, 0, z), at(x, ny - 1, z));
+  for (vtkIdType y = 0; y < ny; ++y)
+    for (vtkIdType x = 0; x < nx; ++x) line(at(x, y, 0), at(x, y, nz - 1));
   return h;
 }
 

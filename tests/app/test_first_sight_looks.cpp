@@ -238,7 +238,7 @@ TEST_CASE("a MinIP of the whole volume is empty when its faces hold only values 
   const core::Histogram faces = faceHistogram(image, 0.0, 100.0);
   std::uint64_t total = 0;
   for (auto c : faces.counts) total += c;
-  CHECK(total == 20u * 20 * 20 - 18u * 18 * 18); // each face voxel once
+  CHECK(total == 3u * 20 * 20); // one entry per line along each axis
   CHECK(faces.counts[0] == total);
 
   const TransferFunction window = greyWindowTransfer(WindowLevel{50, 75}, 0.0, 100.0); // hides below 50
@@ -251,10 +251,10 @@ TEST_CASE("a MinIP of the whole volume is empty when its faces hold only values 
   CHECK(visibleFaceShare(faces, air) == 1.0);
   CHECK_FALSE(wholeVolumeMinIpIsEmpty(faces, air));
 
-  // A ramp's faces hold every value: its MinIP shows it except on the x = 0 face (value 0, hidden).
+  // A ramp along x: lines along x end at 0 (hidden); along y and z they hold x / 15, hidden at x = 0.
   LoadResult ramp = loadVolume("generated:ramp:16");
   REQUIRE(ramp.ok);
   const core::Histogram rampFaces = faceHistogram(ramp.volume.image, 0.0, 1.0);
-  CHECK_THAT(visibleFaceShare(rampFaces, TransferFunction(0.0, 1.0)), WithinAbs(1.0 - 256.0 / (16 * 16 * 16 - 14 * 14 * 14), 1e-12));
+  CHECK_THAT(visibleFaceShare(rampFaces, TransferFunction(0.0, 1.0)), WithinAbs(1.0 - (256.0 + 32.0) / 768.0, 1e-12));
   CHECK_FALSE(wholeVolumeMinIpIsEmpty(rampFaces, TransferFunction(0.0, 1.0)));
 }
