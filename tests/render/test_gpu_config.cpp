@@ -188,3 +188,49 @@ TEST_CASE("VTK's GPU mapper: shaded Marschner-Lobb against the exact reference",
   CHECK(pointLight > fair);
   CHECK(vtkAmbient > kBound);
 }
+
+TEST_CASE("VTK's GPU mapper: what remains, unshaded and without specular (prints only)", "[.][gpu-ablation]") {
+  // Hidden (run with "[gpu-ablation]"): the rows of docs/accuracy.md's remaining-error table.
+  const LoadResult loaded = loadVolume("generated:marschner-lobb:64");
+  REQUIRE(loaded.ok);
+  const LoadedVolume& vol = loaded.volume;
+  constexpr int size = 96;
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  const double s = 2.0 / 63.0;
+  struct Look {
+    const char* name;
+    bool shade;
+    double ka, kd, ks;
+  };
+  for (const Look look : {Look{"unshaded", false, 0, 0, 0}, Look{"diffuse only (kd 1)", true, 0, 1, 0},
+                          Look{"specular only (ks 1, power 20)", true, 0, 0, 1}}) {
+    vtkNew<vtkVolumeProperty> property;
+    applyPreset(*findPreset("grey-ramp"), 0.0, 1.0, property);
+    property->SetShade(look.shade ? 1 : 0);
+    property->SetAmbient(look.ka);
+    property->SetDiffuse(look.kd);
+    property->SetSpecular(look.ks);
+    property->SetSpecularPower(20);
+    Technique ref;
+    ref.reference = true;
+    ref.referenceSupersample = 2;
+    ref.referenceStepScale = 0.25;
+    ref.sampleDistance = 0.25;
+    ref.referenceField = [s](double x, double y, double z) {
+      return core::evaluateField(core::AnalyticFieldKind::MarschnerLobb, -1 + s * x, -1 + s * y, -1 + s * z);
+    };
+    const OffscreenResult reference = renderSide(window, vol, property, mapper_id::kVoxlab, ref, size);
+    REQUIRE(reference.ok);
+    for (const char* m : {mapper_id::kGpu, mapper_id::kVoxlab, mapper_id::kFixedPoint}) {
+      Technique t;
+      t.sampleDistance = 0.5;
+      const OffscreenResult r = renderSide(window, vol, property, m, t, size);
+      REQUIRE(r.ok);
+      std::printf("  %-32s %-10s %.2f\n", look.name, m,
+                  core::compareImagesDetailed(r.image.pixels.data(), reference.image.pixels.data(), size, size, 3, 3)
+                      .meanDeltaE);
+    }
+  }
+}
