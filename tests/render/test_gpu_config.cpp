@@ -179,9 +179,10 @@ TEST_CASE("VTK's GPU mapper: shaded Marschner-Lobb against the exact reference",
                     .meanDeltaE);
   }
   for (double step : {1.0, 0.25}) std::printf("  both, step %.2g voxel              %.2f\n", step, gpuError({}, step, "step"));
-  // Measured here (Mesa llvmpipe, 96x96): VTK's shading 3.33, ambient corrected only 1.00,
-  // direction corrected only 2.84, both 0.67 (our mapper 0.49, fixed-point 0.45 at the same
-  // step). The bound 1.0 passes the default and fails VTK's shading and each half-correction.
+  // Measured here (Mesa llvmpipe, 96x96, 2026-12-15): VTK's shading 2.96, ambient corrected
+  // only 0.62, direction corrected only 2.47, both 0.34 (our mapper 0.06, fixed-point 0.51 at
+  // the same step); with the reference of an hour earlier 3.33, 1.00, 2.84 and 0.67. The bound
+  // 1.0 passes the default and fails VTK's shading and the direction-only correction.
   constexpr double kBound = 1.0;
   CHECK(fair < kBound);
   CHECK(stock > kBound);
