@@ -48,13 +48,16 @@ voxlab_test(voxlab_render_tests
 voxlab_test(voxlab_ui_tests
   SOURCES ui/test_main_window.cpp ui/test_docks.cpp ui/test_doc_shots.cpp ui/test_comparison_dock.cpp
           ui/test_slice_views.cpp ui/test_crop_box.cpp
-          ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp ui/test_standard_views.cpp
+          ui/test_cli.cpp ui/test_layout.cpp ui/test_controls.cpp ui/test_standard_views.cpp ui/test_shortcut_table.cpp
           ui/test_first_sight.cpp ui/test_first_sight_window.cpp ui/test_async_view.cpp ui/test_converge_view.cpp
           ui/test_view_overlays.cpp
   # One label, "gl-ui": catch_discover_tests splits a list and shifts the properties after it (the
   # skip expression was lost that way); ctest -L takes a regular expression, so -L gl and -L ui
   # both still select these tests.
   LIBS voxlab_ui Qt6::Test LABELS "gl-ui")
+# The shortcut table test reads (and on request rewrites) the README's table.
+set_property(SOURCE ui/test_shortcut_table.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             VOXLAB_README="${PROJECT_SOURCE_DIR}/README.md")
 
 # Mapper plugins (issue 11, item 8): broken plugins the loader must skip with a message, and the
 # example plugin (examples/mapper-plugin) end to end through `voxlab render`.
