@@ -97,6 +97,17 @@ public:
     return {axis(&Gradient::x), axis(&Gradient::y), axis(&Gradient::z)};
   }
   Gradient sampleNearest(double x, double y, double z) const;
+  // The decoded gradients at the cell's 8 corners, c[x + 2y + 4z] (shading at the voxels).
+  [[gnu::always_inline]] inline void corners(const Cell& c, Gradient out[8]) const {
+    constexpr unsigned mask = kCells - 1;
+    const std::uint32_t* p = voxel(static_cast<int>(static_cast<unsigned>(c.i) >> kShift),
+                                   static_cast<int>(static_cast<unsigned>(c.j) >> kShift),
+                                   static_cast<int>(static_cast<unsigned>(c.k) >> kShift), static_cast<int>(c.i & mask),
+                                   static_cast<int>(c.j & mask), static_cast<int>(c.k & mask));
+    constexpr int dy = kEdge, dz = kEdge * kEdge;
+    const int off[8] = {0, 1, dy, dy + 1, dz, dz + 1, dz + dy, dz + dy + 1};
+    for (int k = 0; k < 8; ++k) out[k] = decode(p[off[k]], decodeScale_);
+  }
 
   // For Levoy's empty-space test: per block of 2^shift cells (shift 2, 3, 5: BrickGrid's fine,
   // brick and macro levels, with their indexing), an upper bound of the packed gradients'

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "core/BrickGrid.h"
@@ -103,15 +104,17 @@ template <class S, bool Shade>
 [[gnu::always_inline]] inline Rgb shaded(const S& s, const FrameContext& f, const SideContext& sc,
                                          const Ray& ray, const Cell& cell, Rgb c) {
   if constexpr (Shade) {
-    if (f.shadeAtVoxels) { // the corners' light, trilinearly weighted
+    // The corners' light, trilinearly weighted (nearest has one voxel: its normal's light).
+    if (!std::is_same_v<S, NearestSampler<typename S::Scalar>> && f.shadeAtVoxels) {
       const float* m = f.normalFromIndexF;
       float lit = 0.0f, added = 0.0f;
+      Gradient corner[8];
+      f.gradients->corners(cell, corner); // the same cell as trilinear sampling, apron included
       for (int k = 0; k < 8; ++k) {
         const int dx = k & 1, dy = (k >> 1) & 1, dz = (k >> 2) & 1;
         const float w = (dx ? cell.fx : 1.0f - cell.fx) * (dy ? cell.fy : 1.0f - cell.fy) * (dz ? cell.fz : 1.0f - cell.fz);
         if (w == 0.0f) continue;
-        const Gradient gi = f.gradients->at(std::min(cell.i + dx, f.dims[0] - 1), std::min(cell.j + dy, f.dims[1] - 1),
-                                            std::min(cell.k + dz, f.dims[2] - 1));
+        const Gradient& gi = corner[k];
         const float n[3] = {m[0] * gi.x + m[1] * gi.y + m[2] * gi.z, m[3] * gi.x + m[4] * gi.y + m[5] * gi.z,
                             m[6] * gi.x + m[7] * gi.y + m[8] * gi.z};
         float fk, sk;
