@@ -50,6 +50,9 @@ namespace {
 // than kUntouched (the same full frame of our mapper, shown again).
 constexpr double kDrawn = 8.0;
 constexpr double kUntouched = 0.01;
+// A turned cube against the same cube unturned (which differs by 0): its faces' letters and
+// shading move; measured 7.7 from superior to anterior.
+constexpr double kTurned = 3.0;
 
 // A new user's settings, with the marker and legend on as for a user (the suite starts with
 // them off, ui_test_helpers.h); off again afterwards.
@@ -112,7 +115,9 @@ TEST_CASE("O and C draw and hide the orientation marker and the colour legend in
   CHECK(action(window, "actionOrientationMarker")->isChecked());
   CHECK(action(window, "actionColorLegend")->isChecked());
   const QRect marker[2] = {overlays->markerRect(Side::Left), overlays->markerRect(Side::Right)};
-  const QRect legend[2] = {overlays->legendRect(Side::Left), overlays->legendRect(Side::Right)};
+  // The legend's labels and outline reach a few pixels past its rectangle: exclude a margin.
+  const QRect legend[2] = {overlays->legendRect(Side::Left).adjusted(-8, -8, 8, 8),
+                           overlays->legendRect(Side::Right).adjusted(-8, -8, 8, 8)};
   INFO("marker rects " << marker[0].x() << "," << marker[0].y() << " " << marker[0].width() << " / " << marker[1].x());
   REQUIRE(marker[0].width() >= 60);
   REQUIRE(legend[0].height() > 100);
@@ -161,7 +166,7 @@ TEST_CASE("O and C draw and hide the orientation marker and the colour legend in
   // (The sphere opens looking down z, as Superior does: Anterior is another view.)
   QTest::keyClick(&window, Qt::Key_1, Qt::ControlModifier | Qt::AltModifier); // anterior
   const QImage fromFront = frame(window);
-  CHECK(meanAbsDiff(both.copy(marker[0]), fromFront.copy(marker[0])) > kDrawn);
+  CHECK(meanAbsDiff(both.copy(marker[0]), fromFront.copy(marker[0])) > kTurned);
 
   // Not interactive: a drag that starts on the marker turns the camera, it does not move the marker.
   {
