@@ -96,13 +96,16 @@ TEST_CASE("README's shortcut table lists every shortcut of the window in the cod
   INFO("README.md needs the table between a line starting '" << kBegin << "' and '" << kEnd << "'");
   REQUIRE(begin >= 0);
   REQUIRE(end > begin);
+  qsizetype header = begin; // the begin marker's comment may run over several lines
+  while (header < end && !lines[header].contains("-->")) ++header;
+  REQUIRE(header < end);
   QStringList table;
-  for (qsizetype i = begin + 1; i < end; ++i) {
+  for (qsizetype i = header + 1; i < end; ++i) {
     if (lines[i].startsWith("| ") && !lines[i].startsWith("| key |")) table << lines[i];
   }
 
   if (table != expected && std::getenv("VOXLAB_UPDATE_README")) {
-    QStringList rewritten = lines.mid(0, begin + 1);
+    QStringList rewritten = lines.mid(0, header + 1);
     rewritten << "| key | menu entry |" << "|---|---|";
     rewritten += expected;
     rewritten += lines.mid(end);
