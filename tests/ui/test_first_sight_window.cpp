@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include <QCheckBox>
 #include <QAction>
 #include <QComboBox>
@@ -134,7 +136,9 @@ TEST_CASE("the slab check box clips both sides' mappers at the plane's point +- 
   auto* thickness = window.findChild<QDoubleSpinBox*>("slabThickness");
   REQUIRE(thickness);
   CHECK_THAT(thickness->value(), WithinAbs(kDefaultSlabShare * 31, 0.05)); // not CT: a tenth of 31 voxels
-  CHECK(thickness->maximum() == maxSlabThickness(window.document()->volume().info));
+  // The spin box keeps its maximum at its own decimals (QDoubleSpinBox rounds): 53.69 -> 53.7.
+  CHECK_THAT(thickness->maximum(), WithinAbs(maxSlabThickness(window.document()->volume().info),
+                                             0.5 * std::pow(10.0, -thickness->decimals()) + 1e-9));
 
   auto check = [&](double mm) {
     for (Side side : {Side::Left, Side::Right}) {
