@@ -73,9 +73,9 @@ private:
   Session session_;
   SceneSetup setup_;
   std::unique_ptr<GradientHistogram> gradientHistogram_;
-  bool cropWasReset_ = false;
   FirstSightLooks firstSight_;
   std::unique_ptr<core::Histogram> faceHistogram_;
+  bool cropWasReset_ = false;
 };
 
 } // namespace voxlab

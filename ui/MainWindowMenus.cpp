@@ -3,8 +3,8 @@
 
 #include "ComparisonDock.h"
 #include "ComparisonView.h"
-#include "CropBoxWidget.h"
 #include "ConvergeActions.h"
+#include "CropBoxWidget.h"
 #include "CutPlaneDock.h"
 #include "CutPlaneWidget.h"
 #include "Document.h"
