@@ -131,5 +131,15 @@ TEST_CASE("lighting at the voxels equals lighting the normal where the normal is
   const auto a = render(ramp, false, rampTable), b = render(ramp, true, rampTable);
   CHECK(coveredPixels(a) > 100);
   CHECK(maxDiff(a, b) <= 1);
-  CHECK(maxDiff(render(blobs(), false, p.front.transfer), render(blobs(), true, p.front.transfer)) > 2);
+  // Near the centre of a distance field the corners' normals point apart (radially), so
+  // their interpolated light differs from the light of their interpolated normal. Both
+  // renders take the scalar path here, so only the knob differs.
+  p.simdKernels = false;
+  const Grid<float> dist = makeGrid<float>(12, 12, 12, [](int x, int y, int z) {
+    return static_cast<float>(std::sqrt((x - 5.5) * (x - 5.5) + (y - 5.5) * (y - 5.5) + (z - 5.5) * (z - 5.5)));
+  });
+  const TransferTable shell = makeTable(0.0, 10.0, 256, [](double v) { return Rgba{0.9f, 0.9f, 0.9f, v < 4 ? 0.2f : 0.0f}; });
+  const int apart = maxDiff(render(dist, false, shell), render(dist, true, shell));
+  INFO("largest difference " << apart);
+  CHECK(apart > 2);
 }
