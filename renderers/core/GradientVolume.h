@@ -78,16 +78,8 @@ public:
   // Trilinear interpolation within a cell located by the scalar sampler (same grid), in the
   // order the SIMD kernels use (x, then y, then z lerps of the decoded corners).
   [[gnu::always_inline]] inline Gradient sampleCell(const Cell& c) const {
-    constexpr unsigned mask = kCells - 1;
-    const std::uint32_t* p = voxel(static_cast<int>(static_cast<unsigned>(c.i) >> kShift),
-                                   static_cast<int>(static_cast<unsigned>(c.j) >> kShift),
-                                   static_cast<int>(static_cast<unsigned>(c.k) >> kShift), static_cast<int>(c.i & mask),
-                                   static_cast<int>(c.j & mask), static_cast<int>(c.k & mask));
-    constexpr int dy = kEdge, dz = kEdge * kEdge;
-    const Gradient g[8] = {decode(p[0], decodeScale_),       decode(p[1], decodeScale_),
-                           decode(p[dy], decodeScale_),      decode(p[dy + 1], decodeScale_),
-                           decode(p[dz], decodeScale_),      decode(p[dz + 1], decodeScale_),
-                           decode(p[dz + dy], decodeScale_), decode(p[dz + dy + 1], decodeScale_)};
+    Gradient g[8];
+    corners(c, g);
     auto l = [](float u, float w, float t) { return u + t * (w - u); };
     auto axis = [&](float Gradient::*a) {
       const float c00 = l(g[0].*a, g[1].*a, c.fx), c10 = l(g[2].*a, g[3].*a, c.fx);
