@@ -129,6 +129,7 @@ TEST_CASE("a saved session renders headless to the image of the same settings", 
   for (SideSettings& side : s.sides) side.threads = 1;
   const OffscreenResult oneThread = renderSession(s, vol, kWidth, kHeight);
   REQUIRE(oneThread.ok);
+  writePng(oneThread.image, (kOut / "session_render_one_thread.png").string(), writeError);
   CHECK(compare(direct.image, oneThread.image).psnr > kSamePsnr);
 
   // And the session is not trivially equal to any image: dropping the plane changes it.
