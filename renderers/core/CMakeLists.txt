@@ -6,6 +6,7 @@ add_library(voxlab_core STATIC
   GradientVolume.cpp
   Histogram.cpp
   ImageMetrics.cpp
+  LevoyIntegral.cpp
   Converge.cpp
   NormalError.cpp
   PreIntegration.cpp

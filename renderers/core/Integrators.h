@@ -9,5 +9,7 @@
 #include "core/integrators/Iso.h"
 #include "core/integrators/Levoy.h"
 #include "core/integrators/PreIntegrated.h"
+#include "core/integrators/PreIntegratedLevoy.h"
+#include "core/integrators/AdaptiveComposite.h"
 #include "core/integrators/Projection.h"
 #include "core/integrators/Slicer.h"

@@ -14,9 +14,13 @@ namespace voxlab::core {
 
 namespace {
 
-template <class S> SegmentFn segmentFor(RenderMode mode, bool shade, bool preIntegrated) {
-  if (preIntegrated && mode == RenderMode::Composite)
+template <class S> SegmentFn segmentFor(RenderMode mode, bool shade, SegmentRule rule) {
+  if (rule == SegmentRule::PreIntegrated && mode == RenderMode::Composite)
     return shade ? &preIntegratedSegment<S, true> : &preIntegratedSegment<S, false>;
+  if (rule == SegmentRule::PreIntegrated && mode == RenderMode::Levoy)
+    return shade ? &preIntegratedLevoySegment<S, true> : &preIntegratedLevoySegment<S, false>;
+  if (rule == SegmentRule::Adaptive && mode == RenderMode::Composite)
+    return shade ? &adaptiveCompositeSegment<S, true> : &adaptiveCompositeSegment<S, false>;
   switch (mode) {
   case RenderMode::Slicer: return &slicerSegment<S>;
   case RenderMode::Mip: return &projectionSegment<S, true>;
@@ -87,7 +91,7 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
     default: return &linear;
     }
   }
-  SegmentFn segment(RenderMode mode, Interpolation i, bool shade, bool pre) const override {
+  SegmentFn segment(RenderMode mode, Interpolation i, bool shade, SegmentRule pre) const override {
     switch (i) {
     case Interpolation::Nearest: return segmentFor<NearestSampler<T>>(mode, shade, pre);
     case Interpolation::CubicBSpline: return segmentFor<CubicSampler<T, CubicKernel::BSpline>>(mode, shade, pre);
@@ -168,7 +172,7 @@ void RayCaster::prepareSide(bool back) {
     ctx.planeA[i] = entries[i].a;
     ctx.planeRgb[i] = ten(entries[i].r) | (ten(entries[i].g) << 10) | (ten(entries[i].b) << 20);
   }
-  if (plan.preIntegrated) {
+  if (plan.preIntegrated && p.mode == RenderMode::Composite) { // Levoy's integral is closed-form
     ctx.preIntegrated.build(p.transfer, params_.step, params_.unitDistance, params_.opacityCorrection);
     plan_.preIntegrationBuildMs = std::max(plan_.preIntegrationBuildMs, ctx.preIntegrated.lastBuildMs());
   }
@@ -244,7 +248,7 @@ void RayCaster::prepareSide(bool back) {
   }
   // Only the packet kernels read the micro level (no cut plane, trilinear, SIMD on).
   const bool packets = !plan_.cutPlane && params_.simdKernels && params_.interpolation == Interpolation::Trilinear &&
-                       params_.gradientFilter != GradientFilter::FilterDerivative && !params_.shadeAtVoxels;
+                       params_.gradientFilter != GradientFilter::FilterDerivative;
   mix(&packets, sizeof packets);
   if (key == ctx.visibilityKey && !ctx.visible.empty()) return;
   ctx.visibilityKey = key;
@@ -338,7 +342,8 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   st_->frame.unitDistance = params_.unitDistance;
   st_->frame.opacityCorrection = params_.opacityCorrection;
   st_->frame.filterDerivative = params_.gradientFilter == GradientFilter::FilterDerivative;
-  st_->frame.shadeAtVoxels = params_.shadeAtVoxels;
+  st_->frame.shadeAtVoxels = plan_.front.litAtVoxels || plan_.back.litAtVoxels;
+  st_->frame.adaptiveStep = params_.adaptiveStep;
   for (int i = 0; i < 3; ++i) st_->frame.dims[i] = bound_->dims[i];
   // The slicer's plane: through the volume centre, facing the camera along the centre ray.
   const Ray centre = pixelRay(geometry, geometry.viewportWidth / 2 - geometry.originX,
@@ -348,10 +353,10 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   st_->frame.sliceCenter = geometry.worldCenter;
   st_->rays = PixelRays(geometry, bound_->dims);
   prepareSide(false);
-  st_->frontFn = bound_->segment(params_.front.mode, params_.interpolation, plan_.front.shading, plan_.front.preIntegrated);
+  st_->frontFn = bound_->segment(params_.front.mode, params_.interpolation, plan_.front.shading, segmentRule(plan_.front));
   if (plan_.cutPlane) {
     prepareSide(true);
-    st_->backFn = bound_->segment(params_.back.mode, params_.interpolation, plan_.back.shading, plan_.back.preIntegrated);
+    st_->backFn = bound_->segment(params_.back.mode, params_.interpolation, plan_.back.shading, segmentRule(plan_.back));
   }
   packets_ = preparePackets();
 }

@@ -23,7 +23,7 @@ struct RayCaster::Bound {
   virtual void microRanges(int dims[3], std::vector<float>& lo, std::vector<float>& hi) const = 0;
   virtual void buildBricked() = 0; // the bricked copy trilinear sampling reads
   virtual const void* sampler(Interpolation i) const = 0;
-  virtual SegmentFn segment(RenderMode mode, Interpolation i, bool shade, bool preIntegrated) const = 0;
+  virtual SegmentFn segment(RenderMode mode, Interpolation i, bool shade, SegmentRule rule) const = 0;
   virtual float valueAt(Interpolation i, Vec3 p) const = 0; // the probe and packet tails
   virtual std::size_t brickedBytes() const = 0;
   // The bricked copy as the SIMD kernels read it; false when it is not built or too large for

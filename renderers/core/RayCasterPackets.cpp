@@ -24,7 +24,7 @@ bool RayCaster::preparePackets() {
   const SideParams& side = params_.front;
   if (!params_.simdKernels || plan_.cutPlane || params_.interpolation != Interpolation::Trilinear ||
       !packetMode(side.mode) || params_.gradientFilter == GradientFilter::FilterDerivative || plan_.front.preIntegrated ||
-      params_.shadeAtVoxels) {
+      plan_.front.adaptiveStep) {
     return false;
   }
   kernels::KernelFrame& k = st_->kernel;
@@ -75,6 +75,7 @@ bool RayCaster::preparePackets() {
   k.transfer = {st_->front.planeRgb.data(), st_->front.planeA.data(), t.lookupLo(), t.lookupScale(), t.lookupLast(),
                 t.lookupPre()};
   k.shade = plan_.front.shading;
+  k.shadeAtVoxels = plan_.front.litAtVoxels;
   for (int i = 0; i < 9; ++i) k.shading.normalFromIndex[i] = st_->frame.normalFromIndexF[i];
   for (int a = 0; a < 3; ++a) k.shading.toLight[a] = st_->frame.toLight[a];
   if (k.shade) {

@@ -92,12 +92,17 @@ struct RenderParams {
   // top of jitter: converging frames average images of several shifts (issue 12 item 4).
   float sampleShift = 0.0f;
   // Composite through a pre-integrated transfer function (core/PreIntegration.h): one lookup
-  // per segment between samples instead of one point per step; scalar path, no empty-space
-  // skipping. Levoy and the other modes ignore it.
+  // per segment between samples instead of one point per step; Levoy through the triangle's
+  // closed-form integral (core/LevoyIntegral.h). Scalar path, no empty-space skipping; the
+  // other modes ignore it.
   bool preIntegration = false;
+  // Composite with an adaptive step (integrators/AdaptiveComposite.h): where a sample's per-step
+  // opacity differs from a neighbour's by more than this, its step is split into up to 8
+  // sub-samples. 0: off. Scalar path, no empty-space skipping, needs opacity correction.
+  float adaptiveStep = 0.0f;
   // Light each of the sample's cell corners with its voxel's normal and interpolate the light
   // (VTK's fixed-point mapper shades encoded normals this way), instead of lighting the
-  // interpolated normal. Scalar path; the accuracy study's ablation knob (issue 12 item 1).
+  // interpolated normal. Both paths; the accuracy study's ablation knob (issue 12 item 1).
   bool shadeAtVoxels = false;
   // Run the SIMD packet kernels where they apply (trilinear, no cutting plane); off: the
   // scalar integrators, which the tests keep as the oracle.

@@ -72,23 +72,30 @@ SidePlan planSide(const SideParams& s, const RenderParams& p) {
   SidePlan out;
   out.mode = s.mode;
   out.shading = s.lighting.shade && modeCanShade(s.mode);
+  out.litAtVoxels = out.shading && p.shadeAtVoxels && p.interpolation != Interpolation::Nearest;
   out.gradients = out.shading || s.mode == RenderMode::Levoy;
   out.earlyTermination = s.mode == RenderMode::Composite || s.mode == RenderMode::Levoy;
   // Brick ranges bound nearest and trilinear samples only (cubic taps reach past the cell).
   const bool bounded = p.interpolation == Interpolation::Nearest || p.interpolation == Interpolation::Trilinear;
-  out.preIntegrated = p.preIntegration && s.mode == RenderMode::Composite;
-  out.emptySpaceSkipping = p.skipEmptySpace && bounded && s.mode != RenderMode::Slicer && !out.preIntegrated;
+  out.preIntegrated = p.preIntegration && (s.mode == RenderMode::Composite || s.mode == RenderMode::Levoy);
+  out.adaptiveStep = p.adaptiveStep > 0.0f && p.opacityCorrection && s.mode == RenderMode::Composite && !out.preIntegrated;
+  out.emptySpaceSkipping =
+      p.skipEmptySpace && bounded && s.mode != RenderMode::Slicer && !out.preIntegrated && !out.adaptiveStep;
   return out;
 }
 
 void describeSide(std::ostringstream& o, const char* name, const SidePlan& s, float terminationAlpha) {
-  o << name << ": " << modeName(s.mode) << (s.shading ? ", Phong shading" : ", no shading")
+  o << name << ": " << modeName(s.mode)
+    << (s.shading ? (s.litAtVoxels ? ", Phong shading lit at the cell's 8 voxels" : ", Phong shading") : ", no shading")
     << (s.gradients ? ", reads gradients" : ", no gradients");
   if (s.earlyTermination) o << ", early ray termination at opacity " << terminationAlpha;
   else o << ", no early termination";
   o
-    << (s.emptySpaceSkipping ? ", skips empty bricks" : "")
-    << (s.preIntegrated ? ", pre-integrated transfer function (256x256 segment table)" : "") << "\n";
+    << (s.emptySpaceSkipping ? ", skips empty bricks" : "") << (s.adaptiveStep ? ", adaptive step" : "")
+    << (s.preIntegrated ? (s.mode == RenderMode::Levoy ? ", pre-integrated triangle (closed form per segment)"
+                                                        : ", pre-integrated transfer function (256x256 segment table)")
+                        : "")
+    << "\n";
 }
 } // namespace
 
@@ -103,6 +110,7 @@ RenderPlan makePlan(const RenderParams& p) {
   plan.gradientFilter = p.gradientFilter;
   plan.opacityCorrection = p.opacityCorrection;
   plan.jitter = p.jitter;
+  plan.adaptiveThreshold = p.adaptiveStep;
   plan.step = p.step;
   plan.earlyTerminationAlpha = p.earlyTerminationAlpha;
   return plan;
@@ -127,6 +135,10 @@ std::string RenderPlan::describe() const {
     << "min/max bricks: " << (brickGrid ? "built" : "not built") << "\n"
     << "interpolation: " << (interpolation == Interpolation::Trilinear ? "trilinear" : interpolationName(interpolation))
     << ", step " << step << " world units\n";
+  if (front.adaptiveStep || back.adaptiveStep) {
+    o << "adaptive step: a step is split into up to 8 samples where its opacity differs from a neighbour's by more than "
+      << adaptiveThreshold << "\n";
+  }
   if (!opacityCorrection || jitter) {
     o << "accuracy knobs:" << (opacityCorrection ? "" : " no opacity correction") << (jitter ? " jittered samples" : "")
       << "\n";

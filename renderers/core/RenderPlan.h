@@ -12,10 +12,12 @@ namespace voxlab::core {
 struct SidePlan {
   RenderMode mode = RenderMode::Composite;
   bool shading = false;          // Phong evaluated for contributing samples
+  bool litAtVoxels = false;      // shading lights the cell's 8 corner normals (RenderParams::shadeAtVoxels)
   bool gradients = false;        // this side reads the gradient volume
   bool earlyTermination = false; // the ray stops at RenderParams::earlyTerminationAlpha
   bool emptySpaceSkipping = false;
-  bool preIntegrated = false; // composite through the pre-integrated table
+  bool preIntegrated = false; // composite through the pre-integrated table, Levoy through its closed form
+  bool adaptiveStep = false;  // composite splits steps where the opacity changes fast
 };
 
 struct RenderPlan {
@@ -28,6 +30,7 @@ struct RenderPlan {
   GradientFilter gradientFilter = GradientFilter::Central;
   bool opacityCorrection = true;
   bool jitter = false;
+  float adaptiveThreshold = 0.0f; // RenderParams::adaptiveStep, for the description
   double step = 1.0;
   float earlyTerminationAlpha = 0.99f;
   // Filled in by RayCaster::prepare when a side pre-integrates: how long its table's last

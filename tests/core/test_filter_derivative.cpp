@@ -112,6 +112,7 @@ TEST_CASE("lighting at the voxels equals lighting the normal where the normal is
   // normals differ and so does the light.
   RenderParams p = busyScene();
   p.plane.enabled = false;
+  bool packets = false; // the path the last render took
   auto render = [&](const Grid<float>& grid, bool atVoxels, const TransferTable& t) {
     RayCaster rc;
     bind(rc, grid);
@@ -119,6 +120,7 @@ TEST_CASE("lighting at the voxels equals lighting the normal where the normal is
     q.shadeAtVoxels = atVoxels;
     q.front.transfer = t;
     rc.prepare(q, rotatedView(grid.dims, 48, 40));
+    packets = rc.usesPackets();
     return renderWhole(rc, 48, 40);
   };
   auto maxDiff = [](const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
@@ -132,14 +134,21 @@ TEST_CASE("lighting at the voxels equals lighting the normal where the normal is
   CHECK(coveredPixels(a) > 100);
   CHECK(maxDiff(a, b) <= 1);
   // Near the centre of a distance field the corners' normals point apart (radially), so
-  // their interpolated light differs from the light of their interpolated normal. Both
-  // renders take the scalar path here, so only the knob differs.
-  p.simdKernels = false;
+  // their interpolated light differs from the light of their interpolated normal, on the
+  // scalar path and on the packet path alike; the two paths light the corners the same way.
   const Grid<float> dist = makeGrid<float>(12, 12, 12, [](int x, int y, int z) {
     return static_cast<float>(std::sqrt((x - 5.5) * (x - 5.5) + (y - 5.5) * (y - 5.5) + (z - 5.5) * (z - 5.5)));
   });
   const TransferTable shell = makeTable(0.0, 10.0, 256, [](double v) { return Rgba{0.9f, 0.9f, 0.9f, v < 4 ? 0.2f : 0.0f}; });
-  const int apart = maxDiff(render(dist, false, shell), render(dist, true, shell));
-  INFO("largest difference " << apart);
+  p.simdKernels = false;
+  const auto scalarNormal = render(dist, false, shell), scalarVoxels = render(dist, true, shell);
+  p.simdKernels = true;
+  const auto packetNormal = render(dist, false, shell), packetVoxels = render(dist, true, shell);
+  REQUIRE(packets);
+  CHECK(coveredPixels(scalarVoxels) > 100);
+  const int apart = maxDiff(scalarNormal, scalarVoxels), packetApart = maxDiff(packetNormal, packetVoxels);
+  INFO("largest difference: scalar " << apart << ", packets " << packetApart);
   CHECK(apart > 2);
+  CHECK(packetApart > 2);
+  CHECK(maxDiff(scalarVoxels, packetVoxels) <= 1);
 }

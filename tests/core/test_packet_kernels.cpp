@@ -24,11 +24,14 @@ struct Case {
   const char* name;
   RenderMode mode;
   bool shade;
+  bool atVoxels = false; // lit at the voxels (RenderParams::shadeAtVoxels)
 };
 const Case kCases[] = {{"composite", RenderMode::Composite, false}, {"shaded composite", RenderMode::Composite, true},
                        {"mip", RenderMode::Mip, false},             {"minip", RenderMode::MinIp, false},
                        {"shaded iso", RenderMode::Isosurface, true}, {"shaded levoy", RenderMode::Levoy, true},
-                       {"levoy", RenderMode::Levoy, false}};
+                       {"levoy", RenderMode::Levoy, false},
+                       {"composite lit at voxels", RenderMode::Composite, true, true},
+                       {"levoy lit at voxels", RenderMode::Levoy, true, true}};
 
 // The blobs volume (values about 0..1) mapped to [lo, lo + scale * 1] in type T.
 template <typename T> Grid<T> blobsAs(double lo, double scale) {
@@ -42,6 +45,7 @@ RenderParams paramsFor(const Case& c, double lo, double scale) {
   RenderParams p;
   p.front.mode = c.mode;
   p.front.lighting.shade = c.shade;
+  p.shadeAtVoxels = c.atVoxels;
   // Compositing sees only values above 0.35 (so there is empty space to skip); the projections
   // colour every extreme.
   const bool projection = c.mode == RenderMode::Mip || c.mode == RenderMode::MinIp;

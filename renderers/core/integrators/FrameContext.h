@@ -14,6 +14,7 @@
 #include "core/PreIntegration.h"
 #include "core/Ray.h"
 #include "core/RenderParams.h"
+#include "core/RenderPlan.h"
 #include "core/Sampler.h"
 #include "core/Shading.h"
 
@@ -44,6 +45,7 @@ struct FrameContext {
   bool opacityCorrection = true;
   bool filterDerivative = false; // normals from the sampler's own derivative (GradientFilter)
   bool shadeAtVoxels = false;    // light the cell's corners and interpolate (RenderParams)
+  float adaptiveStep = 0.0f;     // the opacity change that splits a step (RenderParams), 0: off
   // Towards the light: VTK's default light is a directional headlight, so one direction for
   // the frame, the camera axis reversed (the view direction is taken as the same, H = L).
   float toLight[3] = {0, 0, 1};
@@ -81,6 +83,13 @@ struct SideContext {
   std::vector<float> planeA;
   std::vector<std::uint32_t> planeRgb;
 };
+
+// How a side's integrator takes its samples: one point per step, pre-integrated segments, or
+// the adaptive step (RenderPlan's preIntegrated and adaptiveStep).
+enum class SegmentRule { Point, PreIntegrated, Adaptive };
+inline SegmentRule segmentRule(const SidePlan& s) {
+  return s.preIntegrated ? SegmentRule::PreIntegrated : s.adaptiveStep ? SegmentRule::Adaptive : SegmentRule::Point;
+}
 
 using SegmentFn = void (*)(const void* sampler, const FrameContext&, const SideContext&,
                            const Ray&, double t0, double t1, Accum&);

@@ -30,10 +30,14 @@ template <typename T, bool Shade> void composite(const KernelFrame& f, RayPacket
     g = hn::Mul(hn::ConvertTo(df, hn::And(hn::ShiftRight<10>(rgb), ten)), unit);
     b = hn::Mul(hn::ConvertTo(df, hn::And(hn::ShiftRight<20>(rgb), ten)), unit);
     if constexpr (Shade) { // only where something contributes
-      VF gx, gy, gz, nx, ny, nz;
-      gradient(df, di, f.gradients, offset, c, gx, gy, gz);
-      toWorld(df, f.shading.normalFromIndex, gx, gy, gz, nx, ny, nz);
-      shade(df, di, f.shading, nx, ny, nz, r, g, b);
+      if (f.shadeAtVoxels) {
+        shadeAtCorners(df, di, f.gradients, f.shading, offset, c, r, g, b);
+      } else {
+        VF gx, gy, gz, nx, ny, nz;
+        gradient(df, di, f.gradients, offset, c, gx, gy, gz);
+        toWorld(df, f.shading.normalFromIndex, gx, gy, gz, nx, ny, nz);
+        shade(df, di, f.shading, nx, ny, nz, r, g, b);
+      }
     }
     return true;
   });

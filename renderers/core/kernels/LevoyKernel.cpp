@@ -50,7 +50,13 @@ template <typename T, bool Shade> void levoy(const KernelFrame& f, RayPacket& p)
     const VI e = hn::ConvertTo(di, hn::Add(hn::Mul(hn::Min(unit, one), lutScale), hn::Set(df, 0.5f)));
     alpha = hn::GatherIndex(df, l.stepAlpha, hn::IfThenElseZero(hn::RebindMask(di, contributes), e));
     r = hn::Set(df, l.r), g = hn::Set(df, l.g), b = hn::Set(df, l.b);
-    if constexpr (Shade) shade(df, di, f.shading, nx, ny, nz, r, g, b);
+    if constexpr (Shade) {
+      if (f.shadeAtVoxels) {
+        shadeAtCorners(df, di, f.gradients, f.shading, offset, c, r, g, b);
+      } else {
+        shade(df, di, f.shading, nx, ny, nz, r, g, b);
+      }
+    }
     return true;
   });
 }

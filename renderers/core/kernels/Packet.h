@@ -87,6 +87,7 @@ struct KernelFrame {
   float isoValue = 0;
   float earlyTerminationAlpha = 0.99f;
   bool shade = false;
+  bool shadeAtVoxels = false; // light each corner's normal and weight the factors (RenderParams)
 };
 
 // One ray per lane. Sample k of lane l sits at o[l] + k d[l] (index space); samples

@@ -155,37 +155,43 @@ template <typename T> HWY_INLINE VF trilinear(DF df, DI di, const void* data, VI
   }
 }
 
-// The interpolated index-space gradient (GradientVolume's packed bricks): each corner is one
-// 4-byte gather, decoded as GradientVolume::decode does, then lerped as sampleCell does.
-HWY_INLINE void gradient(DF df, DI di, const GradientLayout& g, VI offset, const Cells& c, VF& gx, VF& gy, VF& gz) {
+// The decoded index-space gradients at a cell's 8 corners (GradientVolume's packed bricks),
+// in the order 000, 100, 010, 110, 001, 101, 011, 111: each x-neighbour pair is one gather,
+// decoded as GradientVolume::decode does.
+struct GradientCorner {
+  VF x, y, z;
+};
+HWY_INLINE void gradientCorners(DF df, DI di, const GradientLayout& g, VI offset, GradientCorner k[8]) {
   const VF scale = hn::Set(df, g.scale);
   const auto* base = reinterpret_cast<const std::int32_t*>(g.data);
-  struct Corner {
-    VF x, y, z;
-  };
   auto decode = [&](VI w) HWY_ATTR {
     const VF m = hn::ConvertTo(df, hn::BitCast(di, hn::ShiftRight<24>(hn::BitCast(DU(), w))));
     const VF s = hn::Mul(hn::Mul(m, m), scale);
-    return Corner{hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<24>(w))), s),
-                  hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<16>(w))), s),
-                  hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<8>(w))), s)};
+    return GradientCorner{hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<24>(w))), s),
+                          hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<16>(w))), s),
+                          hn::Mul(hn::ConvertTo(df, hn::ShiftRight<24>(hn::ShiftLeft<8>(w))), s)};
   };
   constexpr int dy = kEdge, dz = kEdge * kEdge;
-  VI w[8]; // corners 000, 100, 010, 110, 001, 101, 011, 111: x-neighbours as one pair gather
+  VI w[8];
   gatherPair(di, base, offset, w[0], w[1]);
   gatherPair(di, base, hn::Add(offset, hn::Set(di, dy)), w[2], w[3]);
   gatherPair(di, base, hn::Add(offset, hn::Set(di, dz)), w[4], w[5]);
   gatherPair(di, base, hn::Add(offset, hn::Set(di, dz + dy)), w[6], w[7]);
-  const Corner k000 = decode(w[0]), k100 = decode(w[1]), k010 = decode(w[2]), k110 = decode(w[3]);
-  const Corner k001 = decode(w[4]), k101 = decode(w[5]), k011 = decode(w[6]), k111 = decode(w[7]);
-  auto axis = [&](VF Corner::*a) HWY_ATTR {
-    const VF c00 = lerp(k000.*a, k100.*a, c.fx), c10 = lerp(k010.*a, k110.*a, c.fx);
-    const VF c01 = lerp(k001.*a, k101.*a, c.fx), c11 = lerp(k011.*a, k111.*a, c.fx);
+  for (int i = 0; i < 8; ++i) k[i] = decode(w[i]);
+}
+
+// The interpolated index-space gradient: the corners lerped as GradientVolume::sampleCell does.
+HWY_INLINE void gradient(DF df, DI di, const GradientLayout& g, VI offset, const Cells& c, VF& gx, VF& gy, VF& gz) {
+  GradientCorner k[8];
+  gradientCorners(df, di, g, offset, k);
+  auto axis = [&](VF GradientCorner::*a) HWY_ATTR {
+    const VF c00 = lerp(k[0].*a, k[1].*a, c.fx), c10 = lerp(k[2].*a, k[3].*a, c.fx);
+    const VF c01 = lerp(k[4].*a, k[5].*a, c.fx), c11 = lerp(k[6].*a, k[7].*a, c.fx);
     return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
   };
-  gx = axis(&Corner::x);
-  gy = axis(&Corner::y);
-  gz = axis(&Corner::z);
+  gx = axis(&GradientCorner::x);
+  gy = axis(&GradientCorner::y);
+  gz = axis(&GradientCorner::z);
 }
 
 // World-space normal from an index-space gradient (FrameContext::normalFromIndexF).
@@ -212,8 +218,9 @@ HWY_INLINE VF lengthFrom(DF df, VF len2, VF x, VF y, VF z) {
   return hn::IfThenElse(over, scaled, hn::Sqrt(len2));
 }
 
-// HeadlightShader::shade on every lane: two-sided Blinn-Phong with the light at the eye.
-HWY_INLINE void shade(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz, VF& r, VF& g, VF& b) {
+// HeadlightShader::factors on every lane: two-sided Blinn-Phong with the light at the eye,
+// reduced to the colour factor (ambient + diffuse) and the added highlight.
+HWY_INLINE void shadeFactors(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz, VF& f, VF& spec) {
   const VF len2 = squaredLength(nx, ny, nz);
   const VF ndote = hn::Add(hn::Add(hn::Mul(nx, hn::Set(df, s.toLight[0])), hn::Mul(ny, hn::Set(df, s.toLight[1]))),
                            hn::Mul(nz, hn::Set(df, s.toLight[2])));
@@ -230,11 +237,44 @@ HWY_INLINE void shade(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz,
   highlight = hn::IfThenElse(hn::RebindMask(df, top), hn::Set(df, s.highlight[s.highlightSize]), highlight);
   const auto lit = hn::Gt(len2, hn::Set(df, s.flat2));
   const VF diffuse = hn::IfThenElse(lit, ndotl, one);
-  const VF spec = hn::IfThenElseZero(lit, hn::Mul(hn::Set(df, s.specular), highlight));
-  const VF f = hn::Add(hn::Set(df, s.ambient), hn::Mul(hn::Set(df, s.diffuse), diffuse));
+  spec = hn::IfThenElseZero(lit, hn::Mul(hn::Set(df, s.specular), highlight));
+  f = hn::Add(hn::Set(df, s.ambient), hn::Mul(hn::Set(df, s.diffuse), diffuse));
+}
+
+// HeadlightShader::apply: colour times factor plus highlight, clamped.
+HWY_INLINE void applyShade(DF df, VF f, VF spec, VF& r, VF& g, VF& b) {
+  const VF one = hn::Set(df, 1.0f);
   r = hn::Min(one, hn::Add(hn::Mul(r, f), spec));
   g = hn::Min(one, hn::Add(hn::Mul(g, f), spec));
   b = hn::Min(one, hn::Add(hn::Mul(b, f), spec));
+}
+
+// HeadlightShader::shade on every lane, at the interpolated normal.
+HWY_INLINE void shade(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz, VF& r, VF& g, VF& b) {
+  VF f, spec;
+  shadeFactors(df, di, s, nx, ny, nz, f, spec);
+  applyShade(df, f, spec, r, g, b);
+}
+
+// Lit at the voxels (RenderParams::shadeAtVoxels): each corner's normal lit, the factors
+// weighted trilinearly in the scalar order (detail::shaded: corner k's weight as a product,
+// summed k = 0..7), then applied once.
+HWY_INLINE void shadeAtCorners(DF df, DI di, const GradientLayout& gl, const ShadingParams& s, VI offset, const Cells& c,
+                               VF& r, VF& g, VF& b) {
+  GradientCorner k[8];
+  gradientCorners(df, di, gl, offset, k);
+  const VF one = hn::Set(df, 1.0f);
+  const VF wx[2] = {hn::Sub(one, c.fx), c.fx}, wy[2] = {hn::Sub(one, c.fy), c.fy}, wz[2] = {hn::Sub(one, c.fz), c.fz};
+  VF lit = hn::Zero(df), added = hn::Zero(df);
+  for (int i = 0; i < 8; ++i) {
+    const VF w = hn::Mul(hn::Mul(wx[i & 1], wy[(i >> 1) & 1]), wz[(i >> 2) & 1]);
+    VF nx, ny, nz, f, spec;
+    toWorld(df, s.normalFromIndex, k[i].x, k[i].y, k[i].z, nx, ny, nz);
+    shadeFactors(df, di, s, nx, ny, nz, f, spec);
+    lit = hn::Add(lit, hn::IfThenZeroElse(hn::Eq(w, hn::Zero(df)), hn::Mul(w, f)));
+    added = hn::Add(added, hn::IfThenZeroElse(hn::Eq(w, hn::Zero(df)), hn::Mul(w, spec)));
+  }
+  applyShade(df, lit, added, r, g, b);
 }
 
 // TransferTable::lookup's entry index on every lane.
