@@ -52,6 +52,36 @@ int setGpuSetting(vtkVolumeMapper* mapper, const char* key, double value) {
   return 1;
 }
 
+// Our entry's settings: the accuracy knobs of issue 12 that have no control of their own, so
+// `voxlab render --setting` and sessions reach them (the study varies them itself).
+constexpr voxlab_setting_v1 kOurSettings[] = {
+    {"pre_integration", "Pre-integration",
+     "1: composite through a pre-integrated segment table, Levoy through the triangle's closed-form integral "
+     "(scalar path, no empty-space skipping)",
+     0, 0, 1},
+    {"lit_at_voxels", "Light at the voxels",
+     "1: light the 8 corners' normals and interpolate the light, as VTK's fixed-point mapper does", 0, 0, 1},
+    {"normals", "Normal filter", "0: central differences, 1: Sobel, 2: the reconstruction filter's own derivative", 0,
+     0, 2},
+    {"adaptive_step", "Adaptive step",
+     "composite: split a step into up to 8 where its opacity differs from a neighbour's by more than this (0: off; "
+     "scalar path)",
+     0, 0, 1}};
+
+int setOurSetting(vtkVolumeMapper* mapper, const char* key, double value) {
+  auto* ours = RayCastMapper::SafeDownCast(mapper);
+  if (!ours) return 0;
+  Technique t = ours->GetTechnique();
+  const std::string k = key;
+  if (k == "pre_integration") t.preIntegration = value >= 0.5;
+  else if (k == "lit_at_voxels") t.shadeAtVoxels = value >= 0.5;
+  else if (k == "normals") t.gradientFilter = static_cast<core::GradientFilter>(static_cast<int>(value + 0.5));
+  else if (k == "adaptive_step") t.adaptiveStep = static_cast<float>(value);
+  else return 0;
+  ours->SetTechnique(t);
+  return 1;
+}
+
 voxlab_mapper_v1 describe(const char* id, const char* label, const char* description, unsigned modes, int cutPlane,
                           vtkVolumeMapper* (*factory)(const voxlab_technique_v1*)) {
   voxlab_mapper_v1 d{};
@@ -72,10 +102,15 @@ voxlab_mapper_v1 describe(const char* id, const char* label, const char* descrip
 const std::vector<const voxlab_mapper_v1*>& builtinMappers() {
   // VTK 9.1's GPU mapper has an isosurface blend (ISOSURFACE_BLEND, at the property's
   // iso-surface values); the fixed-point and smart mappers project only.
-  static const voxlab_mapper_v1 ours =
-      describe(mapper_id::kVoxlab, "VoxLab CPU ray caster",
-               "voxlab::RayCastMapper (our CPU ray caster: every course mode, planned per scene)", kEveryMode, 1,
-               create<RayCastMapper>);
+  static const voxlab_mapper_v1 ours = [] {
+    voxlab_mapper_v1 d = describe(mapper_id::kVoxlab, "VoxLab CPU ray caster",
+                                  "voxlab::RayCastMapper (our CPU ray caster: every course mode, planned per scene)",
+                                  kEveryMode, 1, create<RayCastMapper>);
+    d.settings = kOurSettings;
+    d.setting_count = 4;
+    d.set_setting = setOurSetting;
+    return d;
+  }();
   static const voxlab_mapper_v1 gpu = [] {
     voxlab_mapper_v1 d = describe(mapper_id::kGpu, "VTK GPU ray cast",
                                   "vtkGPUVolumeRayCastMapper (OpenGL; llvmpipe without a GPU), headlight lit as vtkLight's",

@@ -157,6 +157,7 @@ core::RenderParams RayCastMapper::BuildParams(vtkVolume* vol, bool interactive) 
   p.jitter = t.jitter;
   p.preIntegration = t.preIntegration;
   p.shadeAtVoxels = t.shadeAtVoxels;
+  p.adaptiveStep = t.adaptiveStep;
   p.earlyTerminationAlpha = t.earlyTerminationAlpha;
   p.skipEmptySpace = t.skipEmptySpace;
   auto lighting = [this](vtkVolumeProperty* q) {

@@ -66,8 +66,9 @@ struct Technique {
   core::GradientFilter gradientFilter = core::GradientFilter::Central;
   bool opacityCorrection = true;
   bool jitter = false;
-  bool preIntegration = false; // composite through a pre-integrated table (core/PreIntegration.h)
+  bool preIntegration = false; // composite through a pre-integrated table, Levoy through its integral
   bool shadeAtVoxels = false;  // light the cell's corners and interpolate (core::RenderParams)
+  float adaptiveStep = 0.0f;   // composite: the opacity change that splits a step (core::RenderParams), 0: off
   // Render the converged reference image instead of the fast one (core/ReferenceRender.h):
   // slow, for the accuracy study and the window's reference button.
   bool reference = false;
