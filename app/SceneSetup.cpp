@@ -95,7 +95,8 @@ Session defaultSession(const LoadedVolume& volume, const TransferPreset& preset)
   return s;
 }
 
-OffscreenResult renderSession(const Session& session, const LoadedVolume& volume, int width, int height) {
+OffscreenResult renderSession(const Session& session, const LoadedVolume& volume, int width, int height,
+                              vtkRenderWindow* window) {
   SceneSetup setup;
   buildScene(session, volume.info, setup);
   OffscreenRequest req;
@@ -107,6 +108,7 @@ OffscreenResult renderSession(const Session& session, const LoadedVolume& volume
   req.technique[0] = setup.technique[0];
   req.technique[1] = setup.technique[1];
   req.rightProperty = setup.property[1];
+  req.window = window;
   vtkNew<vtkCamera> camera;
   if (session.camera.valid) {
     applyCamera(session.camera, camera);

@@ -33,7 +33,9 @@ Session defaultSession(const LoadedVolume& volume, const TransferPreset& preset)
 // technique when it carries one, on both sides.
 void applyPresetToSession(const TransferPreset& preset, const VolumeInfo& info, Session& session);
 
-// Renders the session's scene offscreen (layout, mappers, camera as saved).
-OffscreenResult renderSession(const Session& session, const LoadedVolume& volume, int width, int height);
+// Renders the session's scene offscreen (layout, mappers, camera as saved), in `window` when
+// given (several renders in one process share one), else in a new offscreen window.
+OffscreenResult renderSession(const Session& session, const LoadedVolume& volume, int width, int height,
+                              vtkRenderWindow* window = nullptr);
 
 } // namespace voxlab

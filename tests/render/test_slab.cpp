@@ -8,6 +8,7 @@
 #include "SceneSetup.h"
 #include "Session.h"
 #include "Slab.h"
+#include "render_window.h"
 
 #include <catch2/catch.hpp>
 
@@ -89,14 +90,14 @@ TEST_CASE("a slab MIP shows the slab's largest value on VTK's mappers and ours",
   for (const auto& [left, right] : {std::pair<std::string, std::string>{"fixedpoint", "voxlab"}}) {
     INFO(left << " | " << right);
     Session s = mipSession(v, left, right);
-    const OffscreenResult whole = renderSession(s, v, kWidth, kHeight);
+    const OffscreenResult whole = renderSession(s, v, kWidth, kHeight, testing::sharedRenderWindow());
     REQUIRE(whole.ok);
     s.plane.setNormal(0, 0, 1);
     s.slab = {true, 8.0}; // z in [12, 20]: the largest value is 20/32
-    const OffscreenResult slab = renderSession(s, v, kWidth, kHeight);
+    const OffscreenResult slab = renderSession(s, v, kWidth, kHeight, testing::sharedRenderWindow());
     REQUIRE(slab.ok);
     s.plane.offset = 6.0; // the slab follows the plane: z in [18, 26]
-    const OffscreenResult moved = renderSession(s, v, kWidth, kHeight);
+    const OffscreenResult moved = renderSession(s, v, kWidth, kHeight, testing::sharedRenderWindow());
     REQUIRE(moved.ok);
     for (int half = 0; half < 2; ++half) {
       INFO("half " << half);

@@ -5,7 +5,9 @@
 #include "OffscreenRender.h"
 #include "TransferPreset.h"
 #include "VolumeLoader.h"
+#include "render_window.h"
 #include "core/ImageMetrics.h"
+#include "vtk/MapperCatalog.h"
 #include "vtk/RayCastMapper.h"
 
 #include <catch2/catch.hpp>
@@ -86,6 +88,42 @@ TEST_CASE("the mapper prints its render plan", "[render][gl][voxlab]") {
   CHECK_THAT(r.plan[0], Contains("gradient volume: not built"));
   const OffscreenResult c = render(loaded.volume, property, "voxlab", core::RenderMode::Composite);
   CHECK_THAT(c.plan[0], Contains("composite, Phong shading, reads gradients, early ray termination"));
+}
+
+TEST_CASE("our mapper's accuracy settings reach its render plan", "[render][gl][voxlab][settings]") {
+  const LoadResult loaded = loadVolume("generated:sphere:32");
+  REQUIRE(loaded.ok);
+  vtkNew<vtkVolumeProperty> property;
+  applyPreset(*findPreset("grey-ramp"), loaded.volume.info.range[0], loaded.volume.info.range[1], property);
+  property->ShadeOn();
+  auto plan = [&](core::RenderMode mode, std::vector<std::pair<std::string, double>> settings) {
+    OffscreenRequest req;
+    req.leftMapper = "voxlab";
+    req.width = req.height = 64;
+    req.timedFrames = 0;
+    req.technique[0].mode = mode;
+    req.technique[0].interactiveAdjust = false;
+    req.technique[0].mapperSettings = std::move(settings);
+    req.window = testing::sharedRenderWindow();
+    const OffscreenResult r = renderOffscreen(loaded.volume, property, req);
+    REQUIRE(r.ok);
+    return r.plan[0];
+  };
+  const std::string levoy = plan(core::RenderMode::Levoy, {{"pre_integration", 1}, {"lit_at_voxels", 1}});
+  CHECK_THAT(levoy, Contains("Phong shading lit at the cell's 8 voxels"));
+  CHECK_THAT(levoy, Contains("pre-integrated triangle (closed form per segment)"));
+  CHECK_THAT(plan(core::RenderMode::Composite, {{"adaptive_step", 0.05}}), Contains("adaptive step: a step is split"));
+  CHECK_THAT(plan(core::RenderMode::Composite, {{"normals", 2}}), Contains("normals from the reconstruction filter's derivative"));
+  const std::string plain = plan(core::RenderMode::Composite, {});
+  CHECK_THAT(plain, !Contains("adaptive step") && !Contains("8 voxels") && !Contains("pre-integrated"));
+  // The catalogue refuses what the settings table does not allow.
+  const MapperEntry* ours = findMapper("voxlab");
+  REQUIRE(ours);
+  vtkNew<RayCastMapper> mapper;
+  CHECK(ours->setSetting(mapper, "normals", 1));
+  CHECK(mapper->GetTechnique().gradientFilter == core::GradientFilter::Sobel);
+  CHECK_FALSE(ours->setSetting(mapper, "normals", 3));
+  CHECK_FALSE(ours->setSetting(mapper, "no_such_knob", 1));
 }
 
 TEST_CASE("images are bit-identical for 1 and 2 threads", "[render][gl][voxlab]") {
