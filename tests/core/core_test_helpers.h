@@ -188,12 +188,11 @@ inline FrameGeometry rotatedView(const int dims[3], int w, int h) {
 }
 
 // A perspective camera at `eye` looking down -z with a vertical field of view of `fovDeg`, its
-// near plane 1 world unit in front of the eye (OpenGL's projection, inverted by hand: world =
-// T(eye) P^-1), index = world.
-inline FrameGeometry perspectiveView(int w, int h, Vec3 eye, double fovDeg) {
+// near and far planes `n` and `far` world units in front of the eye (OpenGL's projection,
+// inverted by hand: world = T(eye) P^-1), index = world.
+inline FrameGeometry perspectiveView(int w, int h, Vec3 eye, double fovDeg, double n = 1.0, double far = 500.0) {
   FrameGeometry g;
   const double a = static_cast<double>(w) / h, f = 1.0 / std::tan(0.5 * fovDeg * 3.14159265358979323846 / 180.0);
-  const double n = 1.0, far = 500.0;
   const double pinv[16] = {a / f, 0, 0, 0, 0, 1 / f, 0, 0, 0, 0, 0, -1, 0, 0, (n - far) / (2 * far * n), (far + n) / (2 * far * n)};
   Mat4 p, t;
   for (int i = 0; i < 16; ++i) p.m[i] = pinv[i];
