@@ -4,6 +4,7 @@ add_subdirectory(io)
 # Core (signals, JSON, resources, a worker thread) but no widgets.
 add_library(voxlab_app STATIC
   AccuracyPlot.cpp
+  ConvergePlot.cpp
   AccuracyReport.cpp
   AccuracyStudy.cpp
   AccuracyVariants.cpp

@@ -17,7 +17,7 @@ set_target_properties(voxlab_bench_ui_block PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 
 # A resting view converging toward the reference (issue 12 item 4).
 add_executable(voxlab_bench_converge converge_bench.cpp)
-target_link_libraries(voxlab_bench_converge PRIVATE voxlab_app voxlab_warnings)
+target_link_libraries(voxlab_bench_converge PRIVATE voxlab_app Qt6::Gui voxlab_warnings)
 vtk_module_autoinit(TARGETS voxlab_bench_converge MODULES ${VTK_LIBRARIES})
 set_target_properties(voxlab_bench_converge PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

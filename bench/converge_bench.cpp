@@ -3,8 +3,9 @@
 // render of the same camera after 1, 2, 4, ... frames, with the time spent and the last
 // frame's change (the estimate the status bar shows). Prints a Markdown table; never asserts.
 //   xvfb-run -a build/release/bin/voxlab_bench_converge [--input SRC] [--size WxH]
-//       [--frames N] [--mode composite|mip|iso|levoy] [--shade 0|1] [--step S]
+//       [--frames N] [--mode composite|mip|iso|levoy] [--shade 0|1] [--step S] [--plot FILE.png]
 // Default: the default head CT, composite, shaded, 256x256, 64 frames, the equal default step.
+#include "ConvergePlot.h"
 #include "OffscreenRender.h"
 #include "SampleVolumes.h"
 #include "TransferPreset.h"
@@ -20,10 +21,14 @@
 #include <vtkRenderer.h>
 #include <vtkVolumeProperty.h>
 
+#include <QGuiApplication>
+#include <QImage>
+
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 using namespace voxlab;
 
@@ -55,7 +60,7 @@ struct Scene {
 } // namespace
 
 int main(int argc, char** argv) {
-  std::string input, modeName = "composite";
+  std::string input, modeName = "composite", plotPath;
   int width = 256, height = 256, frames = 64, shade = 1;
   double step = 0.0;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -66,10 +71,12 @@ int main(int argc, char** argv) {
     else if (a == "--mode") modeName = argv[i + 1];
     else if (a == "--shade") shade = std::atoi(argv[i + 1]);
     else if (a == "--step") step = std::atof(argv[i + 1]);
+    else if (a == "--plot") plotPath = argv[i + 1];
   }
   core::RenderMode mode;
   if (!core::parseMode(modeName, mode) || frames < 1 || width < 8 || height < 8) {
-    std::fprintf(stderr, "usage: voxlab_bench_converge [--input SRC] [--size WxH] [--frames N>=1] [--mode M] [--shade 0|1] [--step S]\n");
+    std::fprintf(stderr, "usage: voxlab_bench_converge [--input SRC] [--size WxH] [--frames N>=1] [--mode M] [--shade 0|1] [--step S] "
+                 "[--plot FILE.png]\n");
     return 2;
   }
   std::string why;
@@ -104,6 +111,7 @@ int main(int argc, char** argv) {
               effectiveSampleDistance(t, vol.image));
   std::printf("| frames | seconds | last change (RMS, 8-bit) | mean dE | max dE | PSNR dB |\n|---|---|---|---|---|---|\n");
   view.shot();
+  std::vector<ConvergeSample> samples;
   int next = 1, printed = 0;
   for (int guard = 0; guard < 4 * frames + 8; ++guard) {
     if (!view.ours()->WaitForFullFrame(600.0)) break;
@@ -116,9 +124,22 @@ int main(int argc, char** argv) {
       std::printf("| %d | %.2f | %.3f | %.3f | %.2f | %.2f |\n", n, view.ours()->GetConvergeSeconds(),
                   n > 1 ? view.ours()->GetConvergeChange() : 0.0, c.meanDeltaE, c.maxDeltaE, c.psnr);
       std::fflush(stdout);
+      samples.push_back({n, view.ours()->GetConvergeSeconds(), c.meanDeltaE});
       while (next <= n) next *= 2;
     }
     if (!view.ours()->IsConverging() && !view.ours()->IsFramePending()) break;
+  }
+  if (!plotPath.empty()) {
+    // QPainter needs a GUI application; the offscreen platform draws without a display.
+    if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    QGuiApplication gui(argc, argv);
+    const std::string title = vol.displayName + ", " + modeName + (shade ? " shaded" : "") + ": converging";
+    const QImage plot = drawConvergePlot(samples, title);
+    if (plot.isNull() || !plot.save(QString::fromStdString(plotPath))) {
+      std::fprintf(stderr, "cannot write the plot %s\n", plotPath.c_str());
+      return 1;
+    }
+    std::printf("\nwrote %s\n", plotPath.c_str());
   }
   return 0;
 }
