@@ -3,6 +3,7 @@ add_library(voxlab_core STATIC
   AnalyticField.cpp
   BrickGrid.cpp
   ColorSpace.cpp
+  CutPlaneFold.cpp
   GradientVolume.cpp
   Histogram.cpp
   ImageMetrics.cpp

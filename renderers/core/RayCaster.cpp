@@ -1,6 +1,7 @@
 #include "core/RayCaster.h"
 #include "core/RayCasterBound.h"
 #include "core/CubicSampler.h"
+#include "core/CutPlaneFold.h"
 
 #include "core/ReferenceRender.h"
 #include "core/kernels/Packet.h"
@@ -309,7 +310,9 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   if (!(params_.step > 0.0)) params_.step = 1.0;
   if (!(params_.unitDistance > 0.0)) params_.unitDistance = 1.0;
   geometry_ = geometry;
+  const bool folded = foldCutPlane(params_, geometry_); // a plane with an empty side only clips
   plan_ = makePlan(params_);
+  plan_.cutPlaneClips = folded;
   if (!bound_) return;
   // The filter's derivative still keeps a central-difference volume: Levoy's largest gradient
   // and the empty-space bounds come from it.
@@ -337,7 +340,7 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   st_->frame = FrameContext{};
   st_->frame.gradients = gradientsValid_ ? &st_->gradients : nullptr;
   st_->frame.bricks = bricksValid_ ? &st_->bricks : nullptr;
-  st_->frame.setNormalFromIndex(geometry.normalFromIndex);
+  st_->frame.setNormalFromIndex(geometry_.normalFromIndex);
   st_->frame.step = params_.step;
   st_->frame.unitDistance = params_.unitDistance;
   st_->frame.opacityCorrection = params_.opacityCorrection;
@@ -346,12 +349,12 @@ void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometr
   st_->frame.adaptiveStep = params_.adaptiveStep;
   for (int i = 0; i < 3; ++i) st_->frame.dims[i] = bound_->dims[i];
   // The slicer's plane: through the volume centre, facing the camera along the centre ray.
-  const Ray centre = pixelRay(geometry, geometry.viewportWidth / 2 - geometry.originX,
-                              geometry.viewportHeight / 2 - geometry.originY, bound_->dims);
+  const Ray centre = pixelRay(geometry_, geometry_.viewportWidth / 2 - geometry_.originX,
+                              geometry_.viewportHeight / 2 - geometry_.originY, bound_->dims);
   st_->frame.sliceNormal = centre.worldDirection;
   for (int a = 0; a < 3; ++a) st_->frame.toLight[a] = static_cast<float>(-centre.worldDirection[a]);
-  st_->frame.sliceCenter = geometry.worldCenter;
-  st_->rays = PixelRays(geometry, bound_->dims);
+  st_->frame.sliceCenter = geometry_.worldCenter;
+  st_->rays = PixelRays(geometry_, bound_->dims);
   prepareSide(false);
   st_->frontFn = bound_->segment(params_.front.mode, params_.interpolation, plan_.front.shading, segmentRule(plan_.front));
   if (plan_.cutPlane) {
@@ -370,7 +373,19 @@ Rgba RayCaster::castRay(const Ray& ray) const {
   if (!bound_ || !ray.hit()) return {};
   const void* s = bound_->sampler(params_.interpolation);
   if (!plan_.cutPlane) {
-    st_->frontFn(s, st_->frame, st_->front, ray, ray.tNear, ray.tFar, acc);
+    double t0 = ray.tNear, t1 = ray.tFar;
+    if (plan_.cutPlaneClips) {
+      // The folded plane (the frame's last clip plane), for rays not set up by pixel(): the
+      // same operations as clipToRegion's, so a pixel's ray, clipped already, is unchanged.
+      const double* q = geometry_.clip.planes[geometry_.clip.planeCount - 1];
+      const double s0 = ((q[0] * ray.origin[0] + q[1] * ray.origin[1]) + q[2] * ray.origin[2]) + q[3];
+      const double rate = (q[0] * ray.direction[0] + q[1] * ray.direction[1]) + q[2] * ray.direction[2];
+      if (rate == 0.0 && !(s0 >= 0.0)) return {};
+      if (rate > 0.0) t0 = std::max(t0, -s0 / rate);
+      if (rate < 0.0) t1 = std::min(t1, -s0 / rate);
+      if (!(t0 <= t1)) return {};
+    }
+    st_->frontFn(s, st_->frame, st_->front, ray, t0, t1, acc);
     return {acc.r, acc.g, acc.b, acc.a};
   }
   const PlaneSplit split = splitAtPlane(ray, params_.plane);

@@ -122,7 +122,8 @@ std::string RenderPlan::describe() const {
   if (cutPlane) {
     describeSide(o, "behind plane", back, earlyTerminationAlpha);
   } else {
-    o << "cutting plane: off, no plane test\n";
+    o << (cutPlaneClips ? "cutting plane: one side shows nothing, so the plane clips the rays there (no plane test)\n"
+                        : "cutting plane: off, no plane test\n");
   }
   if (preIntegrationBuildMs >= 0.0)
     o << "pre-integration table: 256x256, last built in " << preIntegrationBuildMs << " ms\n";

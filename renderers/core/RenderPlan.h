@@ -24,6 +24,7 @@ struct RenderPlan {
   SidePlan front;
   SidePlan back;
   bool cutPlane = false; // rays are split at the plane; otherwise `back` is unused
+  bool cutPlaneClips = false; // the plane had a side that shows nothing: it clips instead (CutPlaneFold.h)
   bool gradientVolume = false;
   bool brickGrid = false;
   Interpolation interpolation = Interpolation::Trilinear;
