@@ -58,9 +58,8 @@ void adaptiveCompositeSegment(const void* sp, const FrameContext& f, const SideC
     const bool tail = k == grid.n; // the shorter last interval keeps one sample
     const double length = tail ? grid.rest : grid.dt;
     const float change = std::max(std::fabs(nextAlpha - a), std::fabs(a - previousAlpha));
-    const int split = tail || !(threshold > 0.0f)
-                          ? 1
-                          : std::clamp(static_cast<int>(std::ceil(change / threshold)), 1, kMaxSplit);
+    const float ratio = threshold > 0.0f ? change / threshold : 0.0f;
+    const int split = tail || !(ratio > 1.0f) ? 1 : !(ratio < kMaxSplit) ? kMaxSplit : static_cast<int>(std::ceil(ratio));
     if (split == 1) {
       if (!add(v, cell, length)) return;
     } else {
