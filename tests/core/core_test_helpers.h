@@ -223,6 +223,18 @@ inline RenderParams busyScene() {
   return p;
 }
 
+// The whole view of `g` under `p`, on the packet path (simd) or the scalar one.
+template <typename T>
+std::vector<std::uint8_t> renderImage(const Grid<T>& g, RenderParams p, bool simd, const FrameGeometry& view) {
+  RayCaster rc;
+  bind(rc, g);
+  p.simdKernels = simd;
+  rc.prepare(p, view);
+  std::vector<std::uint8_t> img(static_cast<std::size_t>(view.viewportWidth) * view.viewportHeight * 4, 0);
+  rc.renderTile(0, 0, view.viewportWidth, view.viewportHeight, img.data(), view.viewportWidth);
+  return img;
+}
+
 inline std::vector<std::uint8_t> renderWhole(const RayCaster& rc, int w, int h) {
   std::vector<std::uint8_t> img(static_cast<std::size_t>(w) * h * 4, 0);
   rc.renderTile(0, 0, w, h, img.data(), w);

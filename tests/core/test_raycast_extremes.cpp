@@ -21,16 +21,6 @@ namespace {
 
 constexpr int kW = 40, kH = 36;
 
-template <typename T>
-std::vector<std::uint8_t> renderBoth(const Grid<T>& g, RenderParams p, bool simd, const FrameGeometry& view) {
-  RayCaster rc;
-  bind(rc, g);
-  p.simdKernels = simd;
-  rc.prepare(p, view);
-  std::vector<std::uint8_t> img(static_cast<std::size_t>(view.viewportWidth) * view.viewportHeight * 4, 0);
-  rc.renderTile(0, 0, view.viewportWidth, view.viewportHeight, img.data(), view.viewportWidth);
-  return img;
-}
 
 int maxDiff(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
   int m = 0;
@@ -81,7 +71,7 @@ void everyModeRenders(const Grid<float>& g, const TransferTable& t, float iso, f
       }
     CHECK(bad == 0);
     CHECK(seen > 40); // the iso sphere covers about 80 pixels
-    CHECK(maxDiff(renderBoth(g, p, true, view), renderBoth(g, p, false, view)) <= 2);
+    CHECK(maxDiff(renderImage(g, p, true, view), renderImage(g, p, false, view)) <= 2);
   }
 }
 
@@ -155,7 +145,7 @@ struct TwoPaths {
 };
 template <typename T> TwoPaths renderTwoPaths(const Grid<T>& g, RenderParams p, const FrameGeometry& view) {
   TwoPaths out;
-  out.packets = renderBoth(g, p, true, view);
+  out.packets = renderImage(g, p, true, view);
   RayCaster rc;
   bind(rc, g);
   p.simdKernels = false;

@@ -16,16 +16,6 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 
-template <typename T>
-std::vector<std::uint8_t> renderPath(const Grid<T>& g, RenderParams p, bool simd, const FrameGeometry& view) {
-  RayCaster rc;
-  bind(rc, g);
-  p.simdKernels = simd;
-  rc.prepare(p, view);
-  std::vector<std::uint8_t> img(static_cast<std::size_t>(view.viewportWidth) * view.viewportHeight * 4, 0);
-  rc.renderTile(0, 0, view.viewportWidth, view.viewportHeight, img.data(), view.viewportWidth);
-  return img;
-}
 
 int byteOf(double a) { return static_cast<int>(std::lround(std::clamp(a, 0.0, 1.0) * 255.0)); }
 
@@ -44,7 +34,7 @@ TEST_CASE("the camera a million units away sees the volume as from close by", "[
   RayCaster rc;
   bind(rc, g);
   rc.prepare(p, view);
-  const std::vector<std::uint8_t> packets = renderPath(g, p, true, view);
+  const std::vector<std::uint8_t> packets = renderImage(g, p, true, view);
   int hits = 0;
   for (int y = 0; y < 33; ++y)
     for (int x = 0; x < 33; ++x) {
@@ -113,7 +103,7 @@ TEST_CASE("a line of voxels (1x1xN and Nx1x1) is seen along its axis and across 
       for (int y = 0; y < 20; ++y)
         for (int x = 0; x < 24; ++x) bad += !allFinite(rc.castRay(rc.pixel(x, y)));
       CHECK(bad == 0);
-      const std::vector<std::uint8_t> scalar = renderPath(g, q, false, view), simd = renderPath(g, q, true, view);
+      const std::vector<std::uint8_t> scalar = renderImage(g, q, false, view), simd = renderImage(g, q, true, view);
       int worst = 0;
       for (std::size_t i = 0; i < scalar.size(); ++i) worst = std::max(worst, std::abs(scalar[i] - simd[i]));
       CHECK(worst <= 2);
