@@ -79,7 +79,10 @@ bool writeAccuracyReport(const std::string& outDir, const StudyOptions& study,
     references.append(QJsonObject{{"dataset", QString::fromStdString(r.dataset)},
                                   {"mode", QString::fromStdString(r.mode)},
                                   {"seconds", r.seconds},
-                                  {"exact_field", r.exactField}});
+                                  {"exact_field", r.exactField},
+                                  {"rays_per_pixel", r.supersample * r.supersample},
+                                  {"step_scale", r.stepScale},
+                                  {"variants", QString::fromStdString(r.variants)}});
   }
   QJsonArray rows;
   for (const AccuracyPoint& p : points) rows.append(toJson(p));
@@ -98,7 +101,8 @@ bool writeAccuracyReport(const std::string& outDir, const StudyOptions& study,
   std::ostringstream md;
   md << "Size " << study.width << "x" << study.height << ", median of " << study.frames
      << " frames; error against the reference (" << study.refSupersample << "x" << study.refSupersample
-     << " rays per pixel, step " << study.refStepScale << " of a quarter voxel). * = on the Pareto front.\n";
+     << " rays per pixel, step " << study.refStepScale << " of a quarter voxel, unless the scene says otherwise)."
+     << " * = on the Pareto front.\n";
   std::vector<std::pair<std::string, std::string>> groups;
   for (const AccuracyPoint& p : points) {
     if (std::find(groups.begin(), groups.end(), std::make_pair(p.dataset, p.mode)) == groups.end())
@@ -116,7 +120,15 @@ bool writeAccuracyReport(const std::string& outDir, const StudyOptions& study,
     std::printf("\nPareto front, %s, %s (ms -> mean dE):\n", dataset.c_str(), mode.c_str());
     for (const AccuracyPoint& p : g)
       if (p.pareto) std::printf("  %8.1f ms  %6.2f  %s\n", p.ms, p.meanDeltaE, p.variant.c_str());
-    md << "\n### " << dataset << ", " << mode << "\n\n| configuration | ms | mean dE76 | PSNR dB | SSIM (Lab) | front |\n"
+    md << "\n### " << dataset << ", " << mode << "\n\n";
+    for (const AccuracyReference& r : referenceRenders) {
+      if (r.dataset != dataset || r.mode != mode) continue;
+      char line[256];
+      std::snprintf(line, sizeof line, "Reference %.1f s, %dx%d rays per pixel, step %g of a quarter voxel; %s variant set.\n\n",
+                    r.seconds, r.supersample, r.supersample, r.stepScale, r.variants.c_str());
+      md << line;
+    }
+    md << "| configuration | ms | mean dE76 | PSNR dB | SSIM (Lab) | front |\n"
        << "|---|---|---|---|---|---|\n";
     for (const AccuracyPoint& p : g) {
       char row[256];

@@ -13,6 +13,9 @@ struct AccuracyReference {
   std::string dataset, mode;
   double seconds = 0.0;
   bool exactField = false;
+  int supersample = 2;       // rays per pixel along each axis
+  double stepScale = 0.25;   // of a quarter voxel
+  std::string variants = "full"; // the variant set: full, quick or light
 };
 
 // The points as the command's CSV table, header included.

@@ -1,18 +1,14 @@
 #include "AccuracyStudy.h"
 
-#include "AccuracyReport.h"
+#include "AccuracyCutPlane.h"
 #include "AccuracyVariants.h"
-#include "Cli.h"
 #include "OffscreenRender.h"
-#include "SampleVolumes.h"
 #include "TransferPreset.h"
 #include "VolumeLoader.h"
 #include "core/AnalyticField.h"
 #include "core/ImageMetrics.h"
 #include "vtk/BuiltinMappers.h"
 #include "vtk/RayCastMapper.h"
-
-#include <QDir>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -107,7 +103,16 @@ std::vector<AccuracyPoint> studyScene(const LoadedVolume& vol, vtkVolumeProperty
                                             : autoIsoValue(property, vol.info.range[0], vol.info.range[1]);
   core::RenderMode m = core::RenderMode::Composite;
   core::parseMode(mode, m);
-  const std::vector<AccuracyVariant> variants = accuracyVariants(mode, o.quick);
+  // A projection is never shaded (our mapper ignores the flag there; VTK's would be asked to
+  // light the maximum's sample): every mapper and the reference project the same unlit colour.
+  if (m == core::RenderMode::Mip || m == core::RenderMode::MinIp) property->SetShade(0);
+  if (o.cutPlane && m != core::RenderMode::Composite) {
+    error = "the cutting plane scene is composite only";
+    return points;
+  }
+  const std::string modeLabel = o.cutPlane ? mode + "-cut" : mode;
+  const StudyPlane plane = o.cutPlane ? studyCutPlane(vol, property, camera, window) : StudyPlane{};
+  const std::vector<AccuracyVariant> variants = accuracyVariants(mode, o.quick, o.light);
   // The reference as a share of the study's work, the rest one part per variant.
   constexpr double kReferenceShare = 0.3;
   bool cancelled = false;
@@ -130,6 +135,7 @@ std::vector<AccuracyPoint> studyScene(const LoadedVolume& vol, vtkVolumeProperty
     req.technique[0].sampleDistance = v.stepVoxels * voxel;
     req.technique[0].interactiveAdjust = false;
     req.technique[0].front.isoValue = iso; // VTK's GPU isosurface gets it too (applyIsoValue)
+    if (o.cutPlane) applyStudyPlane(req.technique[0], v.mapper, plane);
     OffscreenResult r = renderOffscreen(vol, property, req);
     if (r.ok && v.coarsen > 1) r.image = enlarge(r.image, v.coarsen, o.width, o.height);
     return r;
@@ -188,7 +194,7 @@ std::vector<AccuracyPoint> studyScene(const LoadedVolume& vol, vtkVolumeProperty
                                                                 o.width, o.height, 3, 3);
     AccuracyPoint p;
     p.dataset = dataset;
-    p.mode = mode;
+    p.mode = modeLabel;
     p.mapper = v.mapper;
     p.variant = v.name;
     p.interpolation = v.interpolation;
@@ -208,68 +214,6 @@ std::vector<AccuracyPoint> studyScene(const LoadedVolume& vol, vtkVolumeProperty
   report(1.0, "done");
   markParetoFront(points);
   return points;
-}
-
-int runAccuracyBench(const std::vector<std::string>& args) {
-  AccuracyArgs o;
-  if (const std::string e = parseAccuracyArgs(args, o); !e.empty()) {
-    std::fprintf(stderr, "voxlab bench accuracy: %s\n%s", e.c_str(), accuracyUsage().c_str());
-    return 2;
-  }
-  if (o.inputs.empty()) {
-    std::string why;
-    o.inputs = {"generated:marschner-lobb:64", defaultSample(why).source};
-  }
-  std::string error;
-  if (!QDir().mkpath(QString::fromStdString(o.out))) {
-    std::fprintf(stderr, "voxlab bench accuracy: cannot create %s\n", o.out.c_str());
-    return 1;
-  }
-  std::vector<AccuracyPoint> points;
-  std::vector<AccuracyReference> references;
-  vtkNew<vtkRenderWindow> window; // one for all renders (one X connection, one GL context)
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  for (const std::string& input : o.inputs) {
-    const LoadResult loaded = loadVolume(input);
-    if (!loaded.ok) {
-      std::fprintf(stderr, "voxlab bench accuracy: %s\n", loaded.error.c_str());
-      return 1;
-    }
-    const LoadedVolume& vol = loaded.volume;
-    const std::string dataset = vol.displayName.empty() ? input : vol.displayName;
-    const TransferPreset& preset = defaultPresetFor(vol.info.modality, vol.info.range[0]);
-    vtkNew<vtkVolumeProperty> property;
-    applyPreset(preset, vol.info.range[0], vol.info.range[1], property);
-    property->SetShade(o.shade ? 1 : 0);
-    const bool ml = input.rfind("generated:marschner-lobb", 0) == 0;
-    int dims[3];
-    vol.image->GetDimensions(dims);
-    const float iso = ml ? 0.5f : autoIsoValue(property, vol.info.range[0], vol.info.range[1]);
-    std::printf("%s: %dx%dx%d, preset %s, iso %.4g, reference %s\n", dataset.c_str(), dims[0], dims[1], dims[2],
-                preset.id.c_str(), iso, ml ? "exact analytic field" : "Catmull-Rom of the voxels");
-    StudyOptions so = o.study;
-    so.isoValue = iso;
-    so.print = true;
-    for (const std::string& mode : o.modes) {
-      so.referencePng = o.out + "/" + accuracyFileStem(dataset, mode) + "-reference.png";
-      double referenceMs = 0.0;
-      const std::vector<AccuracyPoint> got =
-          studyScene(vol, property, nullptr, mode, so, nullptr, window, error, &referenceMs);
-      if (!error.empty()) {
-        std::fprintf(stderr, "voxlab bench accuracy: %s\n", error.c_str());
-        return 1;
-      }
-      references.push_back({dataset, mode, referenceMs / 1000.0, ml});
-      points.insert(points.end(), got.begin(), got.end());
-    }
-  }
-  markParetoFront(points);
-  if (!writeAccuracyReport(o.out, o.study, points, references, error)) {
-    std::fprintf(stderr, "voxlab bench accuracy: %s\n", error.c_str());
-    return 1;
-  }
-  return 0;
 }
 
 } // namespace voxlab

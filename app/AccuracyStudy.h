@@ -41,6 +41,8 @@ struct StudyOptions {
   int refSupersample = 2;           // reference rays per pixel along each axis
   double refStepScale = 0.25;       // of the quarter-voxel frame step: 1/16 voxel
   bool quick = false;               // fewer variants
+  bool light = false;               // fewest variants (accuracyVariants), before quick
+  bool cutPlane = false;            // the cutting plane of AccuracyCutPlane.h on every render
   float isoValue = std::numeric_limits<float>::quiet_NaN(); // NaN: 0.5 for Marschner-Lobb, else auto
   bool print = false;               // the command's lines on stdout, the reference's percentages on stderr
   std::string referencePng;         // when set, the reference image is written there
@@ -52,7 +54,8 @@ using StudyProgress = std::function<bool(double fraction, const std::string& wha
 
 // One data set and mode: the reference of the scene (our mapper's converged render; the exact
 // analytic field for a generated Marschner-Lobb volume), then each variant of the mode timed and
-// compared with it. The property is copied (VTK's isosurface value is set on the copy); a null
+// compared with it. The points' mode is `mode`, "composite-cut" with the cutting plane (composite
+// only). MIP is studied unshaded. The property is copied (VTK's isosurface value is set on the copy); a null
 // camera means the default view (placeCamera with no move); a null window means one of its own.
 // Returns the points with the Pareto front marked; empty with `error` set when the reference
 // fails or the study is cancelled (error "cancelled").
@@ -61,8 +64,8 @@ std::vector<AccuracyPoint> studyScene(const LoadedVolume& volume, vtkVolumePrope
                                       const StudyProgress& progress, vtkRenderWindow* window,
                                       std::string& error, double* referenceMs = nullptr);
 
-// The command: parses its arguments (parseAccuracyArgs, Cli.h), studies every input and mode
-// and writes the report (AccuracyReport.h); returns the exit code. Needs a display (the caller
+// The command (AccuracyBench.cpp): parses its arguments (parseAccuracyArgs, Cli.h), studies
+// every scene (AccuracyScenes.h) and writes the report (AccuracyReport.h); returns the exit code. Needs a display (the caller
 // re-executes under Xvfb) and a QGuiApplication for the plots (the caller makes one).
 int runAccuracyBench(const std::vector<std::string>& args);
 

@@ -7,11 +7,38 @@
 
 namespace voxlab {
 
-std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quick) {
+namespace {
+// VTK's mapper `id` at step s (they interpolate linearly from the property).
+AccuracyVariant vtkVariant(const std::string& id, core::RenderMode m, double s) {
+  AccuracyVariant x;
+  x.mapper = id;
+  x.stepVoxels = s;
+  x.technique.mode = m;
+  std::ostringstream n;
+  n << id << " step " << s;
+  x.name = n.str();
+  return x;
+}
+
+template <class Ours> std::vector<AccuracyVariant> lightVariants(core::RenderMode m, const Ours& ours) {
+  const core::Interpolation lin = core::Interpolation::Trilinear;
+  std::vector<AccuracyVariant> v{ours(lin, 2.0), ours(lin, 1.0), ours(lin, 0.5),
+                                 ours(core::Interpolation::CatmullRom, 1.0)};
+  AccuracyVariant k = ours(lin, 1.0, "image / 2");
+  k.coarsen = 2;
+  v.push_back(k);
+  if (m != core::RenderMode::Isosurface)
+    for (double s : {2.0, 1.0, 0.5}) v.push_back(vtkVariant(mapper_id::kFixedPoint, m, s));
+  v.push_back(vtkVariant(mapper_id::kGpu, m, 1.0));
+  return v;
+}
+} // namespace
+
+std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quick, bool light) {
   core::RenderMode m = core::RenderMode::Composite;
   core::parseMode(mode, m);
   std::vector<AccuracyVariant> v;
-  auto ours = [&](core::Interpolation interp, double step, const std::string& extra = {}) {
+  auto ours = [&](core::Interpolation interp, double step, const std::string& extra = std::string()) {
     AccuracyVariant x;
     x.mapper = mapper_id::kVoxlab;
     x.interpolation = core::interpolationName(interp);
@@ -23,6 +50,7 @@ std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quic
     x.name = n.str();
     return x;
   };
+  if (light) return lightVariants(m, ours);
   const std::vector<double> steps = quick ? std::vector<double>{2, 0.5} : std::vector<double>{2, 1, 0.5, 0.25};
   std::vector<core::Interpolation> filters{core::Interpolation::Nearest, core::Interpolation::Trilinear,
                                            core::Interpolation::CatmullRom};
@@ -56,7 +84,10 @@ std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quic
       v.push_back(a);
     }
   }
-  if (m != core::RenderMode::Mip) {
+  // MIP (and MinIP) has no knob beyond the filter, the step and the image size: one sample's
+  // colour and opacity, unlit (the study turns shading off), is not integrated along the ray
+  // (no opacity correction, pre-integration or jitter) and never ends early.
+  if (m != core::RenderMode::Mip && m != core::RenderMode::MinIp) {
     AccuracyVariant g = ours(lin, 1, "Sobel gradients");
     g.technique.gradientFilter = core::GradientFilter::Sobel;
     v.push_back(g);
@@ -77,16 +108,7 @@ std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quic
   k.coarsen = 2;
   v.push_back(k);
   // VTK's mappers at their sample distances (they interpolate linearly from the property).
-  auto vtk = [&](const std::string& id, double s) {
-    AccuracyVariant x;
-    x.mapper = id;
-    x.stepVoxels = s;
-    x.technique.mode = m;
-    std::ostringstream n;
-    n << id << " step " << s;
-    x.name = n.str();
-    return x;
-  };
+  auto vtk = [&](const std::string& id, double s) { return vtkVariant(id, m, s); };
   for (double s : steps) {
     if (m != core::RenderMode::Isosurface) v.push_back(vtk(mapper_id::kFixedPoint, s));
   }

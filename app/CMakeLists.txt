@@ -3,13 +3,17 @@ add_subdirectory(io)
 # The document, loading, presets, offscreen rendering and the headless command line. Uses Qt
 # Core (signals, JSON, resources, a worker thread) but no widgets.
 add_library(voxlab_app STATIC
+  AccuracyBench.cpp
+  AccuracyCutPlane.cpp
   AccuracyPlot.cpp
   AccuracyReport.cpp
+  AccuracyScenes.cpp
   AccuracyStudy.cpp
   AccuracyVariants.cpp
   AsyncLoader.cpp
   Autosave.cpp
   Cli.cpp
+  CliAccuracy.cpp
   CliMappers.cpp
   CliRender.cpp
   DicomSeries.cpp

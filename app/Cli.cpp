@@ -249,61 +249,6 @@ std::string usageText() {
   return s;
 }
 
-std::string accuracyUsage() {
-  return "usage: voxlab bench accuracy [--input SRC]... [--modes composite,iso,mip] [--size WxH]\n"
-         "       [--frames N] [--ref-supersample S] [--ref-step-scale F] [--no-shade] [--quick]\n"
-         "       [--out DIR]\n"
-         "Defaults: generated:marschner-lobb:64 (exact analytic reference) and the default head CT,\n"
-         "modes composite and iso with shading, 256x256, 3 timed frames, reference 2x2 rays per pixel\n"
-         "at a quarter of a quarter-voxel step, output in ./accuracy-results. --quick: fewer variants.\n";
-}
-
-namespace {
-
-// --modes composite,iso,mip: the accuracy study's modes, in the order given.
-std::string parseAccuracyModes(const std::string& list, std::vector<std::string>& modes) {
-  modes.clear();
-  std::stringstream ss(list);
-  for (std::string m; std::getline(ss, m, ',');) {
-    if (m != "composite" && m != "iso" && m != "mip") return "--modes takes composite, iso and mip, got '" + m + "'";
-    modes.push_back(m);
-  }
-  return {};
-}
-
-} // namespace
-
-std::string parseAccuracyArgs(const std::vector<std::string>& args, AccuracyArgs& out) {
-  StudyOptions& s = out.study;
-  cli::ArgReader a{args, 0, {}};
-  for (; !a.done(); ++a.i) {
-    const std::string f = a.flag();
-    std::optional<std::string> v;
-    std::string error;
-    double n = 0;
-    // The numbers are clamped into range, as the study has always taken them.
-    const auto clamped = [&](double lo, double hi) {
-      if (std::isfinite(n)) return std::clamp(n, lo, hi);
-      error = f + " needs a finite number, got '" + args[a.i] + "'";
-      return lo;
-    };
-    if (f == "--quick") s.quick = true;
-    else if (f == "--no-shade") out.shade = false;
-    else if (f == "--input" && (v = a.value(f))) out.inputs.push_back(*v);
-    else if (f == "--modes" && (v = a.value(f))) error = parseAccuracyModes(*v, out.modes);
-    else if (f == "--size" && (v = a.value(f))) {
-      if (!cli::parseSize(*v, s.width, s.height) || s.width < 16 || s.height < 16) error = "--size needs WxH of at least 16x16";
-    } else if (f == "--frames" && a.number(f, n)) s.frames = static_cast<int>(clamped(1, 1e6));
-    else if (f == "--ref-supersample" && a.number(f, n)) s.refSupersample = static_cast<int>(clamped(1, 8));
-    else if (f == "--ref-step-scale" && a.number(f, n)) s.refStepScale = clamped(1e-3, 1.0);
-    else if (f == "--out" && (v = a.value(f))) out.out = *v;
-    else if (a.error.empty()) error = "unknown option '" + f + "'";
-    if (!a.error.empty()) return a.error;
-    if (!error.empty()) return error;
-  }
-  return {};
-}
-
 int runInfoCommand(const std::vector<std::string>& args) {
   if (args.size() != 1) {
     return cli::fail("info takes exactly one FILE or FOLDER\n" + infoUsage());

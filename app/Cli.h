@@ -77,14 +77,19 @@ struct RenderArgs {
 // "" when the arguments are valid, else the message.
 std::string parseRenderArgs(const std::vector<std::string>& args, RenderArgs& out);
 
-// `bench accuracy`'s arguments (runAccuracyBench in AccuracyStudy.cpp runs them).
+// `bench accuracy`'s arguments (runAccuracyBench in AccuracyBench.cpp runs them).
 struct AccuracyArgs {
-  std::vector<std::string> inputs; // empty: generated:marschner-lobb:64 and the default sample
-  std::vector<std::string> modes{"composite", "iso"};
+  // Both empty: the default scenes (AccuracyScenes.h); one empty: the default inputs, or the
+  // default modes, for every one of the other.
+  std::vector<std::string> inputs;
+  std::vector<std::string> modes;
   StudyOptions study; // --size, --frames, --ref-supersample, --ref-step-scale, --quick
   bool shade = true;  // shaded composite and iso, so the gradient knobs matter
   std::string out = "accuracy-results";
 };
+// --quick's image size (square) unless --size is given; it also takes 1 reference ray per pixel
+// unless --ref-supersample is given.
+constexpr int kQuickAccuracySize = 128;
 // "" when the arguments are valid, else the message.
 std::string parseAccuracyArgs(const std::vector<std::string>& args, AccuracyArgs& out);
 
