@@ -1,9 +1,11 @@
 #include "AccuracyPlot.h"
 
+#include "PlotLabels.h"
 #include "vtk/MapperCatalog.h"
 
 #include <QColor>
 #include <QFont>
+#include <QFontMetricsF>
 #include <QImage>
 #include <QPainter>
 #include <QPainterPath>
@@ -30,7 +32,9 @@ QColor colourOf(const std::string& mapper) {
 
 QImage drawAccuracyPlot(const std::vector<AccuracyPoint>& points, const std::string& title) {
   if (points.empty()) return {};
-  const int W = kAccuracyPlotWidth, H = kAccuracyPlotHeight, left = 80, right = 30, top = 50, bottom = 60;
+  // The key (mappers, then the front's numbers) takes the right-hand kAccuracyPlotKeyWidth.
+  const int W = kAccuracyPlotWidth, H = kAccuracyPlotHeight, left = 80, right = 30 + kAccuracyPlotKeyWidth, top = 50,
+            bottom = 60;
   QImage img(W, H, QImage::Format_RGB32);
   img.fill(Qt::white);
   QPainter p(&img);
@@ -86,7 +90,8 @@ QImage drawAccuracyPlot(const std::vector<AccuracyPoint>& points, const std::str
   f.setPixelSize(11);
   f.setBold(false);
   p.setFont(f);
-  // Pareto front: joined in time order, labelled.
+  // Pareto front: joined in time order, numbered 1, 2, ... in that order on the plot, the key
+  // beside it says what each number is.
   std::vector<AccuracyPoint> front;
   for (const AccuracyPoint& a : points)
     if (a.pareto) front.push_back(a);
@@ -99,30 +104,107 @@ QImage drawAccuracyPlot(const std::vector<AccuracyPoint>& points, const std::str
   }
   p.setPen(QPen(QColor(60, 60, 60), 1.5, Qt::DashLine));
   p.drawPath(frontLine);
-  for (const AccuracyPoint& a : points) {
-    const QPointF q(X(a.ms), Y(a.meanDeltaE));
-    p.setPen(QPen(a.pareto ? Qt::black : colourOf(a.mapper).darker(), a.pareto ? 1.5 : 1));
-    p.setBrush(colourOf(a.mapper));
-    p.drawEllipse(q, a.pareto ? 5.5 : 4.0, a.pareto ? 5.5 : 4.0);
-    if (a.pareto) {
-      p.setPen(Qt::black);
-      p.drawText(q + QPointF(8, -6), QString::fromStdString(a.variant));
+  constexpr double kFrontR = 5.5, kOtherR = 4.0;
+  for (int pass = 0; pass < 2; ++pass) { // the front on top
+    for (const AccuracyPoint& a : points) {
+      if (a.pareto != (pass == 1)) continue;
+      const QPointF q(X(a.ms), Y(a.meanDeltaE));
+      p.setPen(QPen(a.pareto ? Qt::black : colourOf(a.mapper).darker(), a.pareto ? 1.5 : 1));
+      p.setBrush(colourOf(a.mapper));
+      const double r = a.pareto ? kFrontR : kOtherR;
+      p.drawEllipse(q, r, r);
     }
   }
-  // Legend.
-  int ly = top + 10;
-  std::vector<std::string> present; // the plotted mappers, in catalogue order
-  for (const MapperEntry& e : mapperCatalog()) {
-    if (std::any_of(points.begin(), points.end(), [&](const AccuracyPoint& a) { return a.mapper == e.id; })) {
-      present.push_back(e.id);
-    }
+  f.setPixelSize(11);
+  f.setBold(true);
+  p.setFont(f);
+  const QFontMetricsF fm(f);
+  std::vector<LabelRequest> requests;
+  std::vector<LabelBox> obstacles, avoid;
+  for (std::size_t i = 0; i < front.size(); ++i) {
+    const double x = X(front[i].ms), y = Y(front[i].meanDeltaE);
+    const QString n = QString::number(i + 1);
+    requests.push_back({x, y, std::ceil(fm.horizontalAdvance(n)) + 6, std::ceil(fm.height()) + 2});
+    obstacles.push_back(markerBox(x, y, kFrontR + 1));
   }
-  for (const std::string& m : present) {
+  for (const AccuracyPoint& a : points)
+    if (!a.pareto) avoid.push_back(markerBox(X(a.ms), Y(a.meanDeltaE), kOtherR));
+  const LabelBox plotArea{static_cast<double>(left) + 1, static_cast<double>(top) + 1, W - left - right - 2.0,
+                          H - top - bottom - 2.0};
+  LabelLayoutOptions lo;
+  lo.markerRadius = kFrontR + 1;
+  const std::vector<LabelPlacement> placed = placeLabels(requests, plotArea, obstacles, avoid, lo);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    const LabelBox& b = placed[i].box;
+    const QRectF box(b.x, b.y, b.w, b.h);
+    if (placed[i].leader) { // from the marker's edge to the box's nearest point
+      const QPointF q(requests[i].x, requests[i].y);
+      const QPointF near(std::clamp(q.x(), box.left(), box.right()), std::clamp(q.y(), box.top(), box.bottom()));
+      const QPointF d = near - q;
+      const double len = std::hypot(d.x(), d.y());
+      p.setPen(QPen(QColor(90, 90, 90), 1));
+      if (len > kFrontR) p.drawLine(q + d * (kFrontR / len), near);
+    }
+    p.setPen(QPen(QColor(90, 90, 90), 1));
+    p.setBrush(QColor(255, 255, 255, 235));
+    p.drawRect(box);
     p.setPen(Qt::black);
-    p.setBrush(colourOf(m));
-    p.drawEllipse(QPointF(W - right - 110, ly + 6), 4.5, 4.5);
-    p.drawText(QRectF(W - right - 100, ly - 2, 100, 16), Qt::AlignLeft, QString::fromStdString(m));
-    ly += 18;
+    p.drawText(box, Qt::AlignCenter, QString::number(i + 1));
+  }
+  // The key: the mappers' colours, then the front by number.
+  const double kx = W - kAccuracyPlotKeyWidth - 10;
+  double ky = top;
+  f.setPixelSize(12);
+  f.setBold(true);
+  p.setFont(f);
+  p.setPen(Qt::black);
+  p.drawText(QRectF(kx, ky, kAccuracyPlotKeyWidth, 16), Qt::AlignLeft, "mappers");
+  ky += 20;
+  f.setBold(false);
+  p.setFont(f);
+  for (const MapperEntry& e : mapperCatalog()) {
+    if (std::none_of(points.begin(), points.end(), [&](const AccuracyPoint& a) { return a.mapper == e.id; })) continue;
+    p.setPen(Qt::black);
+    p.setBrush(colourOf(e.id));
+    p.drawEllipse(QPointF(kx + 8, ky + 8), 4.5, 4.5);
+    p.drawText(QRectF(kx + 20, ky, kAccuracyPlotKeyWidth - 20, 16), Qt::AlignLeft | Qt::AlignVCenter,
+               QString::fromStdString(e.id));
+    ky += 18;
+  }
+  ky += 12;
+  f.setBold(true);
+  p.setFont(f);
+  p.drawText(QRectF(kx, ky, kAccuracyPlotKeyWidth, 16), Qt::AlignLeft, "Pareto front, fastest first");
+  ky += 18;
+  f.setBold(false);
+  f.setPixelSize(11);
+  p.setFont(f);
+  const QFontMetricsF km(f);
+  const double numW = 24, msW = 64, deW = 44, nameW = kAccuracyPlotKeyWidth - numW - msW - deW - 8;
+  p.drawText(QRectF(kx + numW, ky, nameW, 15), Qt::AlignLeft, "configuration");
+  p.drawText(QRectF(kx + numW + nameW, ky, msW, 15), Qt::AlignRight, "ms");
+  p.drawText(QRectF(kx + numW + nameW + msW, ky, deW, 15), Qt::AlignRight, "dE");
+  ky += 16;
+  const double rowH = std::clamp((H - 10 - ky) / std::max<std::size_t>(1, front.size()), 9.0, 16.0);
+  if (rowH < 14) {
+    f.setPixelSize(static_cast<int>(rowH) - 2);
+    p.setFont(f);
+  }
+  for (std::size_t i = 0; i < front.size(); ++i) {
+    if (ky + rowH > H - 4) { // not one more row fits: say how many are left out
+      p.drawText(QRectF(kx, ky, kAccuracyPlotKeyWidth, rowH), Qt::AlignLeft,
+                 QString("... %1 more in accuracy.md").arg(front.size() - i));
+      break;
+    }
+    const AccuracyPoint& a = front[i];
+    p.drawText(QRectF(kx, ky, numW - 4, rowH), Qt::AlignRight | Qt::AlignVCenter, QString::number(i + 1));
+    p.drawText(QRectF(kx + numW, ky, nameW, rowH), Qt::AlignLeft | Qt::AlignVCenter,
+               km.elidedText(QString::fromStdString(a.variant), Qt::ElideRight, nameW - 4));
+    p.drawText(QRectF(kx + numW + nameW, ky, msW, rowH), Qt::AlignRight | Qt::AlignVCenter,
+               QString::number(a.ms, 'f', 1));
+    p.drawText(QRectF(kx + numW + nameW + msW, ky, deW, rowH), Qt::AlignRight | Qt::AlignVCenter,
+               QString::number(a.meanDeltaE, 'f', 2));
+    ky += rowH;
   }
   p.end();
   return img;

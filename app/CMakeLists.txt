@@ -26,6 +26,7 @@ add_library(voxlab_app STATIC
   LevoyFit.cpp
   MinIpCoverage.cpp
   OffscreenRender.cpp
+  PlotLabels.cpp
   ViewChoice.cpp
   SampleVolumes.cpp
   SceneSetup.cpp

@@ -37,8 +37,8 @@ voxlab_test(voxlab_app_tests
           app/test_bad_inputs.cpp app/test_limits.cpp app/test_async_loader.cpp
           app/test_vtk_message_capture.cpp app/test_valid_inputs.cpp
           app/test_slice_geometry.cpp app/test_window_level.cpp app/test_view_choice.cpp app/test_defaults.cpp
-          app/test_nice_ticks.cpp app/test_first_sight_looks.cpp app/test_accuracy_scenes.cpp
-  LIBS voxlab_app ZLIB::ZLIB LABELS app)
+          app/test_nice_ticks.cpp app/test_first_sight_looks.cpp app/test_accuracy_scenes.cpp app/test_plot_labels.cpp
+  LIBS voxlab_app ZLIB::ZLIB Qt6::Gui LABELS app)
 voxlab_test(voxlab_render_tests
   SOURCES render/test_vtk_mappers.cpp render/test_voxlab_mapper.cpp render/test_session_render.cpp
           render/test_slab.cpp
