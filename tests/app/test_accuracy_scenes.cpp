@@ -64,7 +64,7 @@ TEST_CASE("the default accuracy scenes cover the generated field, the head CT an
     INFO(a.input << " " << a.label());
     const bool full = a.input == ml || (a.input == ct && (a.label() == "composite" || a.label() == "iso"));
     CHECK(a.quick != full);
-    CHECK((a.maxRefSupersample == 0) == full);
+    CHECK((a.maxRefSupersample == 0) == (full || a.label() == "mip")); // MIP: 2x2 rays (AccuracyScenes.cpp)
     CHECK(a.light == (a.label() == "composite-cut" || (a.input == mri && a.label() != "mip")));
     CHECK(a.minRefStepScale == (a.input == mri && a.label() != "mip" ? 0.5 : 0.0));
   }
