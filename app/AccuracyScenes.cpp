@@ -57,10 +57,10 @@ std::vector<AccuracyScene> defaultAccuracyScenes(bool quick) {
     s.minRefStepScale = stepScale;
     scenes.push_back(s);
   };
-  if (quick) {
-    add(kScientific, "composite", true, true, 0, 0);
-    if (ct) add(ct->source, "composite-cut", true, true, 0, 0);
-    if (mri) add(mri->source, "mip", true, true, 0, 0);
+  if (quick) { // references at 1/8 voxel: measured 62 s at 1/16 on the loaded VM
+    add(kScientific, "composite", true, true, 0, 0.5);
+    if (ct) add(ct->source, "composite-cut", true, true, 0, 0.5);
+    if (mri) add(mri->source, "mip", true, true, 0, 0.5);
     return scenes;
   }
   // The scenes of the first study (2026-12-13) as they were; the new ones lighter. Measured on

@@ -74,7 +74,10 @@ TEST_CASE("the default accuracy scenes cover the generated field, the head CT an
   CHECK(quick[0].input == ml);
   CHECK(quick[0].label() == "composite");
   CHECK(quick.size() == std::size_t{1} + std::filesystem::exists(ct) + std::filesystem::exists(mri));
-  for (const AccuracyScene& a : quick) CHECK(a.light);
+  for (const AccuracyScene& a : quick) {
+    CHECK(a.light);
+    CHECK(a.minRefStepScale == 0.5); // 1/8 voxel
+  }
   if (std::filesystem::exists(ct)) CHECK(hasScene(quick, ct, "composite-cut"));
   if (std::filesystem::exists(mri)) CHECK(hasScene(quick, mri, "mip"));
   // Explicit inputs get the three modes; composite-cut is composite with the plane.
