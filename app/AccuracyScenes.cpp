@@ -63,23 +63,23 @@ std::vector<AccuracyScene> defaultAccuracyScenes(bool quick) {
     if (mri) add(mri->source, "mip", true, true, 0, 0.5);
     return scenes;
   }
-  // The scenes of the first study (2026-12-13) as they were; the new ones lighter. Measured on
-  // the 2-core VM at 256x256 with 2x2 rays at 1/16 voxel: the MRI's composite reference alone
-  // would take over 10 minutes (no early termination in its translucent brain, no empty space
-  // skipped), so its references take one ray per pixel at 1/8 voxel. MIP references keep 2x2
-  // rays: with one ray at each pixel's centre a MIP reference is Catmull-Rom's own frame at a
-  // fine step (measured: 0.10 dE for Catmull-Rom step 0.5 on the CT), with no pixel area to miss.
+  // The scenes of the first study (2026-12-13) as they were; the new ones lighter, to stay under
+  // 10 minutes on the 2-core VM: their references step 1/8 voxel (with 1/16 the run took 10 min
+  // 54 s while the VM was loaded), and the cut plane (no ray ends early in its transparent near
+  // half) and the MRI's composite (translucent) and iso take one ray per pixel. MIP
+  // keeps 2x2 rays: with one ray at each pixel's centre a MIP reference is Catmull-Rom's own
+  // frame at a fine step (measured: 0.10 dE for Catmull-Rom step 0.5 on the CT).
   for (const char* mode : {"composite", "iso", "mip"}) add(kScientific, mode, false, false, 0, 0);
   if (ct) {
     add(ct->source, "composite", false, false, 0, 0);
     add(ct->source, "iso", false, false, 0, 0);
-    add(ct->source, "mip", false, true, 0, 0);
-    add(ct->source, "composite-cut", true, true, 1, 0);
+    add(ct->source, "mip", false, true, 0, 0.5);
+    add(ct->source, "composite-cut", true, true, 1, 0.5);
   }
   if (mri) {
     add(mri->source, "composite", true, true, 1, 0.5);
     add(mri->source, "iso", true, true, 1, 0.5);
-    add(mri->source, "mip", false, true, 0, 0);
+    add(mri->source, "mip", false, true, 0, 0.5);
   }
   return scenes;
 }

@@ -66,7 +66,7 @@ TEST_CASE("the default accuracy scenes cover the generated field, the head CT an
     CHECK(a.quick != full);
     CHECK((a.maxRefSupersample == 0) == (full || a.label() == "mip")); // MIP: 2x2 rays (AccuracyScenes.cpp)
     CHECK(a.light == (a.label() == "composite-cut" || (a.input == mri && a.label() != "mip")));
-    CHECK(a.minRefStepScale == (a.input == mri && a.label() != "mip" ? 0.5 : 0.0));
+    CHECK(a.minRefStepScale == (full ? 0.0 : 0.5)); // the new scenes' references step 1/8 voxel
   }
   // --quick: one light scene per data set.
   const std::vector<AccuracyScene> quick = voxlab::defaultAccuracyScenes(true);
