@@ -3,14 +3,18 @@ add_subdirectory(io)
 # The document, loading, presets, offscreen rendering and the headless command line. Uses Qt
 # Core (signals, JSON, resources, a worker thread) but no widgets.
 add_library(voxlab_app STATIC
+  AccuracyBench.cpp
+  AccuracyCutPlane.cpp
   AccuracyPlot.cpp
   ConvergePlot.cpp
   AccuracyReport.cpp
+  AccuracyScenes.cpp
   AccuracyStudy.cpp
   AccuracyVariants.cpp
   AsyncLoader.cpp
   Autosave.cpp
   Cli.cpp
+  CliAccuracy.cpp
   CliMappers.cpp
   CliRender.cpp
   DicomSeries.cpp
@@ -23,6 +27,7 @@ add_library(voxlab_app STATIC
   LevoyFit.cpp
   MinIpCoverage.cpp
   OffscreenRender.cpp
+  PlotLabels.cpp
   ViewChoice.cpp
   SampleVolumes.cpp
   SceneSetup.cpp
