@@ -69,7 +69,7 @@ std::vector<AccuracyScene> defaultAccuracyScenes(bool quick) {
   // half) and the MRI's composite (translucent) and iso take one ray per pixel. MIP
   // keeps 2x2 rays: with one ray at each pixel's centre a MIP reference is Catmull-Rom's own
   // frame at a fine step (measured: 0.10 dE for Catmull-Rom step 0.5 on the CT).
-  for (const char* mode : {"composite", "iso", "mip"}) add(kScientific, mode, false, false, 0, 0);
+  for (const char* mode : {"composite", "iso", "mip", "levoy"}) add(kScientific, mode, false, false, 0, 0);
   if (ct) {
     add(ct->source, "composite", false, false, 0, 0);
     add(ct->source, "iso", false, false, 0, 0);

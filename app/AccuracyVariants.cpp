@@ -27,6 +27,13 @@ template <class Ours> std::vector<AccuracyVariant> lightVariants(core::RenderMod
   AccuracyVariant k = ours(lin, 1.0, "image / 2");
   k.coarsen = 2;
   v.push_back(k);
+  if (m == core::RenderMode::Composite) { // the light and the termination that beat fixed-point
+    AccuracyVariant lit = ours(lin, 1.0, "lit at voxels early termination 0.999");
+    lit.technique.shadeAtVoxels = true;
+    lit.technique.earlyTerminationAlpha = 0.999f;
+    v.push_back(lit);
+  }
+  if (m == core::RenderMode::Levoy) return v; // VTK has no Levoy weighting to compare
   if (m != core::RenderMode::Isosurface)
     for (double s : {2.0, 1.0, 0.5}) v.push_back(vtkVariant(mapper_id::kFixedPoint, m, s));
   v.push_back(vtkVariant(mapper_id::kGpu, m, 1.0));
@@ -77,6 +84,18 @@ std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quic
       v.push_back(c);
     }
   }
+  if (m == core::RenderMode::Composite && !quick) { // finer only where the opacity changes fast
+    AccuracyVariant a = ours(lin, 1, "adaptive 0.02");
+    a.technique.adaptiveStep = 0.02f;
+    v.push_back(a);
+  }
+  if (m == core::RenderMode::Levoy) { // the triangle's closed-form integral per segment
+    for (double s : {2.0, 1.0}) {
+      AccuracyVariant pre = ours(lin, s, "pre-integrated");
+      pre.technique.preIntegration = true;
+      v.push_back(pre);
+    }
+  }
   if (m == core::RenderMode::Isosurface) {
     for (double s : {2.0, 1.0}) {
       AccuracyVariant a = ours(lin, s, "no hit refinement");
@@ -97,6 +116,14 @@ std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quic
       sv.technique.shadeAtVoxels = true;
       v.push_back(sv);
     }
+    if (m == core::RenderMode::Composite) {
+      // Lit at the voxels and run on to 0.999: where the opacity is low (the MRI) the last
+      // percent a ray sees before 0.99 is what fixed-point's longer rays keep.
+      AccuracyVariant se = ours(lin, 1, "lit at voxels early termination 0.999");
+      se.technique.shadeAtVoxels = true;
+      se.technique.earlyTerminationAlpha = 0.999f;
+      v.push_back(se);
+    }
     // Normals from the reconstruction filter's own derivative, trilinear's and Catmull-Rom's.
     for (core::Interpolation f : {lin, core::Interpolation::CatmullRom}) {
       AccuracyVariant d = ours(f, 1, "filter-derivative normals");
@@ -107,7 +134,9 @@ std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quic
   AccuracyVariant k = ours(lin, 1, "image / 2");
   k.coarsen = 2;
   v.push_back(k);
-  // VTK's mappers at their sample distances (they interpolate linearly from the property).
+  // VTK's mappers at their sample distances (they interpolate linearly from the property). They
+  // have no Levoy weighting (fixed-point's gradient opacity classifies another picture).
+  if (m == core::RenderMode::Levoy) return v;
   auto vtk = [&](const std::string& id, double s) { return vtkVariant(id, m, s); };
   for (double s : steps) {
     if (m != core::RenderMode::Isosurface) v.push_back(vtk(mapper_id::kFixedPoint, s));

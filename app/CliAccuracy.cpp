@@ -11,12 +11,13 @@
 namespace voxlab {
 
 std::string accuracyUsage() {
-  return "usage: voxlab bench accuracy [--input SRC]... [--modes composite,iso,mip,composite-cut] [--size WxH]\n"
+  return "usage: voxlab bench accuracy [--input SRC]... [--modes composite,iso,mip,levoy,composite-cut] [--size WxH]\n"
          "       [--frames N] [--ref-supersample S] [--ref-step-scale F] [--no-shade] [--quick]\n"
          "       [--out DIR]\n"
          "Defaults: generated:marschner-lobb:64 (exact analytic reference), the default head CT and\n"
          "the MRI " + defaultMriPath() + " (mricron-data) where installed,\n"
-         "modes composite, iso (shaded) and mip, and on the head CT composite-cut (composite behind a\n"
+         "modes composite, iso (shaded) and mip (and levoy on Marschner-Lobb, ours only: VTK has no\n"
+         "Levoy weighting), and on the head CT composite-cut (composite behind a\n"
          "cutting plane through the centre), 256x256, 3 timed frames, reference 2x2 rays per pixel\n"
          "at a quarter of a quarter-voxel step, output in ./accuracy-results; the new scenes (MIP of\n"
          "the CT and the MRI, the cut plane, the MRI's composite and iso) take fewer variants and 1\n"
@@ -33,8 +34,8 @@ std::string parseAccuracyModes(const std::string& list, std::vector<std::string>
   modes.clear();
   std::stringstream ss(list);
   for (std::string m; std::getline(ss, m, ',');) {
-    if (m != "composite" && m != "iso" && m != "mip" && m != "composite-cut")
-      return "--modes takes composite, iso, mip and composite-cut, got '" + m + "'";
+    if (m != "composite" && m != "iso" && m != "mip" && m != "levoy" && m != "composite-cut")
+      return "--modes takes composite, iso, mip, levoy and composite-cut, got '" + m + "'";
     modes.push_back(m);
   }
   return {};

@@ -43,7 +43,7 @@ TEST_CASE("the default accuracy scenes cover the generated field, the head CT an
           "[app][accuracy]") {
   const std::vector<AccuracyScene> s = voxlab::defaultAccuracyScenes();
   const std::string ml = "generated:marschner-lobb:64";
-  for (const char* mode : {"composite", "iso", "mip"}) CHECK(hasScene(s, ml, mode));
+  for (const char* mode : {"composite", "iso", "mip", "levoy"}) CHECK(hasScene(s, ml, mode));
   CHECK_FALSE(hasScene(s, ml, "composite-cut"));
   const std::string ct = voxlab::defaultCtPath();
   if (std::filesystem::exists(ct)) {
@@ -89,6 +89,7 @@ TEST_CASE("the default accuracy scenes cover the generated field, the head CT an
   CHECK(cut[0].mode == "composite");
   CHECK(cut[0].cutPlane);
   voxlab::AccuracyArgs a;
+  CHECK(voxlab::parseAccuracyArgs({"--modes", "levoy"}, a).empty());
   CHECK(voxlab::parseAccuracyArgs({"--modes", "mip,composite-cut"}, a).empty());
   CHECK(a.modes == std::vector<std::string>{"mip", "composite-cut"});
   CHECK_FALSE(voxlab::parseAccuracyArgs({"--modes", "minip"}, a).empty());
@@ -120,12 +121,44 @@ TEST_CASE("the light variant set: ours at three steps, Catmull-Rom, half size, V
                                      "catmull-rom step 1", "linear step 1 image / 2", "fixedpoint step 2",
                                      "fixedpoint step 1",  "fixedpoint step 0.5", "gpu step 1"};
   CHECK(names("mip") == mip);
-  CHECK(names("composite") == mip);
+  // Composite adds the light at the voxels with the later termination, before VTK's.
+  std::vector<std::string> composite = mip;
+  composite.insert(composite.begin() + 5, "linear step 1 lit at voxels early termination 0.999");
+  CHECK(names("composite") == composite);
   const std::vector<std::string> iso{"linear step 2", "linear step 1", "linear step 0.5", "catmull-rom step 1",
                                      "linear step 1 image / 2", "gpu step 1"}; // fixed-point has no iso
   CHECK(names("iso") == iso);
   for (const voxlab::AccuracyVariant& v : voxlab::accuracyVariants("mip", false))
     CHECK(v.technique.mode == voxlab::core::RenderMode::Mip);
+}
+
+TEST_CASE("Levoy's study is ours only, with its pre-integration; composite has the adaptive step",
+          "[app][accuracy]") {
+  auto find = [](const std::vector<voxlab::AccuracyVariant>& v, const std::string& name) {
+    const auto it = std::find_if(v.begin(), v.end(), [&](const voxlab::AccuracyVariant& a) { return a.name == name; });
+    return it == v.end() ? nullptr : &*it;
+  };
+  for (bool light : {false, true}) {
+    const std::vector<voxlab::AccuracyVariant> levoy = voxlab::accuracyVariants("levoy", light, light);
+    INFO("light set " << light);
+    REQUIRE_FALSE(levoy.empty());
+    for (const voxlab::AccuracyVariant& v : levoy) {
+      CHECK(v.mapper == "voxlab"); // fixed-point's gradient opacity classifies another picture
+      CHECK(v.technique.mode == voxlab::core::RenderMode::Levoy);
+    }
+  }
+  const std::vector<voxlab::AccuracyVariant> full = voxlab::accuracyVariants("levoy", false);
+  for (const char* name : {"linear step 2 pre-integrated", "linear step 1 pre-integrated"}) {
+    INFO(name);
+    REQUIRE(find(full, name));
+    CHECK(find(full, name)->technique.preIntegration);
+  }
+  const std::vector<voxlab::AccuracyVariant> composite = voxlab::accuracyVariants("composite", false);
+  REQUIRE(find(composite, "linear step 1 adaptive 0.02"));
+  CHECK(find(composite, "linear step 1 adaptive 0.02")->technique.adaptiveStep == 0.02f);
+  CHECK_FALSE(find(voxlab::accuracyVariants("composite", true), "linear step 1 adaptive 0.02")); // not quick
+  REQUIRE(find(composite, "linear step 1 lit at voxels early termination 0.999"));
+  CHECK(find(composite, "linear step 1 lit at voxels early termination 0.999")->technique.earlyTerminationAlpha == 0.999f);
 }
 
 TEST_CASE("the MIP reference is the field's maximum along each ray, between samples too", "[app][accuracy][reference]") {
