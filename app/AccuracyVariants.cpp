@@ -28,10 +28,12 @@ template <class Ours> std::vector<AccuracyVariant> lightVariants(core::RenderMod
   k.coarsen = 2;
   v.push_back(k);
   if (m == core::RenderMode::Composite) { // the light and the termination that beat fixed-point
-    AccuracyVariant lit = ours(lin, 1.0, "lit at voxels early termination 0.999");
-    lit.technique.shadeAtVoxels = true;
-    lit.technique.earlyTerminationAlpha = 0.999f;
-    v.push_back(lit);
+    for (double s : {1.0, 0.5}) {
+      AccuracyVariant lit = ours(lin, s, "lit at voxels early termination 0.999");
+      lit.technique.shadeAtVoxels = true;
+      lit.technique.earlyTerminationAlpha = 0.999f;
+      v.push_back(lit);
+    }
   }
   if (m == core::RenderMode::Levoy) return v; // VTK has no Levoy weighting to compare
   if (m != core::RenderMode::Isosurface)
