@@ -29,7 +29,10 @@ template <class Ours> std::vector<AccuracyVariant> lightVariants(core::RenderMod
   v.push_back(k);
   if (m == core::RenderMode::Composite) { // the light and the termination that beat fixed-point
     for (double s : {1.0, 0.5}) {
-      AccuracyVariant lit = ours(lin, s, "lit at voxels early termination 0.999");
+      AccuracyVariant lit = ours(lin, s, "lit at voxels");
+      lit.technique.shadeAtVoxels = true;
+      v.push_back(lit);
+      lit = ours(lin, s, "lit at voxels early termination 0.999");
       lit.technique.shadeAtVoxels = true;
       lit.technique.earlyTerminationAlpha = 0.999f;
       v.push_back(lit);

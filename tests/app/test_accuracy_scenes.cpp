@@ -123,7 +123,8 @@ TEST_CASE("the light variant set: ours at three steps, Catmull-Rom, half size, V
   CHECK(names("mip") == mip);
   // Composite adds the light at the voxels with the later termination, before VTK's.
   std::vector<std::string> composite = mip;
-  composite.insert(composite.begin() + 5, {"linear step 1 lit at voxels early termination 0.999",
+  composite.insert(composite.begin() + 5, {"linear step 1 lit at voxels", "linear step 1 lit at voxels early termination 0.999",
+                                           "linear step 0.5 lit at voxels",
                                            "linear step 0.5 lit at voxels early termination 0.999"});
   CHECK(names("composite") == composite);
   const std::vector<std::string> iso{"linear step 2", "linear step 1", "linear step 0.5", "catmull-rom step 1",
