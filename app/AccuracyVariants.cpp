@@ -69,6 +69,10 @@ std::vector<AccuracyVariant> accuracyVariants(const std::string& mode, bool quic
   if (!quick && m != core::RenderMode::Isosurface) filters.push_back(core::Interpolation::CubicBSpline);
   for (core::Interpolation f : filters)
     for (double s : steps) v.push_back(ours(f, s));
+  // A MIP's largest value sits at a voxel far more often than between them, and nearest reads
+  // voxels: between its quick steps 2 and 0.5 lies the point that matters (the CT's MIP).
+  if (quick && (m == core::RenderMode::Mip || m == core::RenderMode::MinIp))
+    v.push_back(ours(core::Interpolation::Nearest, 1));
   // The other knobs, one at a time, at trilinear and a one-voxel step.
   const core::Interpolation lin = core::Interpolation::Trilinear;
   if (m == core::RenderMode::Composite) {
