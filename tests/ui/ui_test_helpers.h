@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QImage>
 #include <QSignalSpy>
+#include <QSettings>
 #include <QStandardPaths>
 
 #include <algorithm>
@@ -25,6 +26,11 @@ inline QApplication& app() {
     VtkViewport::setDefaultSurfaceFormat();
     auto* a = new QApplication(argc, argv);
     QApplication::setOrganizationName("VoxLabTests");
+    // Every test process starts from no settings, as on a fresh machine: settings a previous
+    // test left in ~/.qttest (the comparison dock's auto-measure, a converging view, the
+    // window's layout) made later tests depend on the order they ran in.
+    QSettings().clear();
+    QSettings().sync();
     // The 3D views' marker and legend would count as image content in the tests that measure
     // the volume's pixels (is it blank, does it match the headless render): off unless a test
     // turns them on (test_view_overlays.cpp).
