@@ -134,7 +134,7 @@ TEST_CASE("the light variant set: ours at three steps, Catmull-Rom, half size, V
     CHECK(v.technique.mode == voxlab::core::RenderMode::Mip);
 }
 
-TEST_CASE("Levoy's study is ours only, with its pre-integration; composite has the adaptive step",
+TEST_CASE("Levoy's study is ours only, with its pre-integration, and composite has the adaptive step",
           "[app][accuracy]") {
   auto find = [](const std::vector<voxlab::AccuracyVariant>& v, const std::string& name) {
     const auto it = std::find_if(v.begin(), v.end(), [&](const voxlab::AccuracyVariant& a) { return a.name == name; });

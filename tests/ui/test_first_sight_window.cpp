@@ -91,7 +91,7 @@ QString airSphereFile() {
 }
 } // namespace
 
-TEST_CASE("a side switched to MIP in its picker shows the data's grey window; back in composite the preset's",
+TEST_CASE("a side switched to MIP in its picker shows the data's grey window, and back in composite the preset's",
           "[ui][gl][first-sight]") {
   testing::app();
   const WindowOptions o = testing::cpuWindowOptions();
@@ -101,7 +101,7 @@ TEST_CASE("a side switched to MIP in its picker shows the data's grey window; ba
   REQUIRE(leftMode);
   const TransferFunction composite = window.document()->session().tf(TransferChoice::Front);
 
-  QTest::keyClick(leftMode, Qt::Key_Down); // composite -> mip
+  QTest::keyClick(leftMode, Qt::Key_PageDown); // composite -> mip (as test_controls.cpp's picker test)
   REQUIRE(window.document()->session().sides[0].mode == core::RenderMode::Mip);
   const TransferFunction& grey = window.document()->session().tf(TransferChoice::Front);
   REQUIRE(grey.color().size() == 2);
@@ -119,7 +119,7 @@ TEST_CASE("a side switched to MIP in its picker shows the data's grey window; ba
   CHECK_THAT(node[0], WithinAbs(kRampTop, 1e-6));
   CHECK(node[1] == 1.0);
 
-  QTest::keyClick(leftMode, Qt::Key_Up); // back to composite: nobody edited the window
+  QTest::keyClick(leftMode, Qt::Key_PageUp); // back to composite: nobody edited the window
   REQUIRE(window.document()->session().sides[0].mode == core::RenderMode::Composite);
   CHECK(window.document()->session().tf(TransferChoice::Front) == composite);
 }
