@@ -10,6 +10,7 @@
 #include <QSignalSpy>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 
 #include <algorithm>
 #include <cmath>
@@ -26,9 +27,14 @@ inline QApplication& app() {
     VtkViewport::setDefaultSurfaceFormat();
     auto* a = new QApplication(argc, argv);
     QApplication::setOrganizationName("VoxLabTests");
-    // Every test process starts from no settings, as on a fresh machine: settings a previous
-    // test left in ~/.qttest (the comparison dock's auto-measure, a converging view, the
-    // window's layout) made later tests depend on the order they ran in.
+    // Every test process starts from no settings, as on a fresh machine, in a folder of its
+    // own: settings a previous test left in ~/.qttest (the comparison dock's auto-measure, a
+    // converging view, the window's layout) made later tests depend on the order they ran in,
+    // and ctest -j runs several test processes at once, each clearing and writing the file
+    // (the file-dialog test lost its last folder to a neighbour).
+    static QTemporaryDir settings;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings.path());
     QSettings().clear();
     QSettings().sync();
     // The 3D views' marker and legend would count as image content in the tests that measure
