@@ -26,7 +26,7 @@ voxlab_test(voxlab_core_tests
   SOURCES core/test_histogram.cpp core/test_analytic_field.cpp core/test_image_metrics.cpp
           core/test_sampling.cpp core/test_raycast_iso.cpp core/test_raycast_modes.cpp
           core/test_raycast_shading.cpp core/test_raycast_plan.cpp core/test_raycast_hardcases.cpp
-          core/test_accuracy_knobs.cpp core/test_packet_kernels.cpp core/test_ray_setup.cpp core/test_clip_region.cpp core/test_converge.cpp core/test_normal_error.cpp core/test_filter_derivative.cpp core/test_preintegration.cpp core/test_levoy_integral.cpp core/test_adaptive_step.cpp core/test_raycast_shapes.cpp core/test_cut_plane_fold.cpp core/test_raycast_extremes.cpp
+          core/test_accuracy_knobs.cpp core/test_packet_kernels.cpp core/test_ray_setup.cpp core/test_clip_region.cpp core/test_converge.cpp core/test_normal_error.cpp core/test_filter_derivative.cpp core/test_preintegration.cpp core/test_levoy_integral.cpp core/test_adaptive_step.cpp core/test_raycast_shapes.cpp core/test_cut_plane_fold.cpp core/test_raycast_extremes.cpp core/test_micro_level.cpp
   LIBS voxlab_core Threads::Threads LABELS core)
 voxlab_test(voxlab_io_tests
   SOURCES io/test_fld.cpp io/test_tar_inv3.cpp

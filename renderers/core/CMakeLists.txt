@@ -2,6 +2,7 @@
 add_library(voxlab_core STATIC
   AnalyticField.cpp
   BrickGrid.cpp
+  ChebyshevDistance.cpp
   ColorSpace.cpp
   CutPlaneFold.cpp
   GradientVolume.cpp

@@ -105,6 +105,15 @@ public:
   // brick and macro levels, with their indexing), an upper bound of the packed gradients'
   // index-space magnitude over the block's voxels (its cells' corners).
   std::vector<float> blockMaxima(int shift, int blocksX, int blocksY, int blocksZ) const;
+  // The same bound for the cell whose lowest corner is voxel (x, y, z) (its 8 corners).
+  float cellBound(int x, int y, int z) const {
+    float m = 0.0f;
+    for (int c = z >> 2; c <= std::min(qz_ - 1, (z + 1) >> 2); ++c)
+      for (int b = y >> 2; b <= std::min(qy_ - 1, (y + 1) >> 2); ++b)
+        for (int a = x >> 2; a <= std::min(qx_ - 1, (x + 1) >> 2); ++a)
+          m = std::max(m, quadMax_[(static_cast<std::size_t>(c) * qy_ + b) * qx_ + a]);
+    return m;
+  }
 
 private:
   const std::uint32_t* voxel(int bi, int bj, int bk, int lx, int ly, int lz) const {

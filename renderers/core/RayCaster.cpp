@@ -1,5 +1,6 @@
 #include "core/RayCaster.h"
 #include "core/RayCasterBound.h"
+#include "core/ChebyshevDistance.h"
 #include "core/CubicSampler.h"
 #include "core/CutPlaneFold.h"
 
@@ -51,6 +52,62 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
   void buildBricks(BrickGrid& b) const override { b.build(view); }
   void microRanges(int dims[3], std::vector<float>& lo, std::vector<float>& hi) const override {
     BrickGrid::microRanges(view, dims[0], dims[1], dims[2], lo, hi);
+  }
+  void cellVisibility(const GradientVolume* g, const CellTest& canSee, const std::uint8_t* fine, const BrickGrid& grid,
+                      int d[3], std::vector<std::uint32_t>& bits, std::vector<float>& pairGradient) const override {
+    const int nx = view.nx, ny = view.ny, nz = view.nz;
+    d[0] = std::max(1, nx - 1), d[1] = std::max(1, ny - 1), d[2] = std::max(1, nz - 1);
+    const std::size_t cells = static_cast<std::size_t>(d[0]) * d[1] * d[2];
+    bits.assign(cells / 32 + 2, 0u); // a spare word: the kernels gather whole words
+    const int px = (d[0] + 1) / 2, py = (d[1] + 1) / 2, pz = (d[2] + 1) / 2;
+    pairGradient.assign(g ? static_cast<std::size_t>(px) * py * pz : 0, 0.0f);
+    // The decoded gradient magnitude at a voxel, rounded up a part in a million so that no
+    // interpolated gradient in a cell exceeds the largest of its corners.
+    auto magnitude = [g](int x, int y, int z) {
+      const Gradient v = g->at(x, y, z);
+      const float len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+      return len == len ? len * (1.0f + 1e-6f) : INFINITY;
+    };
+    for (int k = 0; k < d[2]; ++k) {
+      const int z0 = k, z1 = std::min(k + 1, nz - 1);
+      for (int j = 0; j < d[1]; ++j) {
+        const int y0 = j, y1 = std::min(j + 1, ny - 1);
+        const T* rows[4] = {view.data + view.offset(0, y0, z0), view.data + view.offset(0, y1, z0),
+                            view.data + view.offset(0, y0, z1), view.data + view.offset(0, y1, z1)};
+        const std::size_t row = (static_cast<std::size_t>(k) * d[1] + j) * d[0];
+        for (int i = 0; i < d[0]; ++i) {
+          // A cell lies in its 4^3 block: where that block cannot be seen, neither can the cell.
+          if (!fine[grid.fineIndex(i, j, k)]) {
+            i |= BrickGrid::kFine - 1;
+            continue;
+          }
+          const int x0 = i, x1 = std::min(i + 1, nx - 1);
+          float lo = INFINITY, hi = -INFINITY;
+          for (const T* r : rows) {
+            for (int x : {x0, x1}) {
+              const float v = static_cast<float>(r[x]);
+              lo = v < lo ? v : lo; // NaN is ignored by both comparisons
+              hi = v > hi ? v : hi;
+            }
+          }
+          float gm = 0.0f;
+          // Where the 4^3 bound of the gradients already lets the band reach the range, the
+          // corners' own gradients decide.
+          if (g && canSee(lo, hi, g->cellBound(i, j, k))) {
+            for (int z : {z0, z1})
+              for (int y : {y0, y1})
+                for (int x : {x0, x1}) gm = std::max(gm, magnitude(x, y, z));
+          }
+          const std::size_t c = row + i;
+          if (!canSee(lo, hi, gm)) continue;
+          bits[c >> 5] |= 1u << (c & 31);
+          if (g) {
+            float& m = pairGradient[(static_cast<std::size_t>(k >> 1) * py + (j >> 1)) * px + (i >> 1)];
+            m = std::max(m, gm);
+          }
+        }
+      }
+    }
   }
   void buildBricked() override {
     if (bricked.empty()) bricked.build(view);
@@ -166,12 +223,11 @@ void RayCaster::prepareSide(bool back) {
   ctx.stepTable = params_.opacityCorrection ? p.transfer.correctedForStep(params_.step, params_.unitDistance)
                                             : p.transfer;
   const std::vector<Rgba>& entries = ctx.stepTable.entries();
-  ctx.planeA.resize(entries.size());
-  ctx.planeRgb.resize(entries.size());
+  ctx.planeARgb.resize(2 * entries.size());
   auto ten = [](float c) { return static_cast<std::uint32_t>(std::lround(std::clamp(c, 0.0f, 1.0f) * 1023.0f)); };
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    ctx.planeA[i] = entries[i].a;
-    ctx.planeRgb[i] = ten(entries[i].r) | (ten(entries[i].g) << 10) | (ten(entries[i].b) << 20);
+    std::memcpy(&ctx.planeARgb[2 * i], &entries[i].a, sizeof(float));
+    ctx.planeARgb[2 * i + 1] = ten(entries[i].r) | (ten(entries[i].g) << 10) | (ten(entries[i].b) << 20);
   }
   if (plan.preIntegrated && p.mode == RenderMode::Composite) { // Levoy's integral is closed-form
     ctx.preIntegrated.build(p.transfer, params_.step, params_.unitDistance, params_.opacityCorrection);
@@ -283,26 +339,60 @@ void RayCaster::prepareSide(bool back) {
     ctx.macroVisible[b] = canSee(bg.macroMinimum(b), bg.macroMaximum(b), st_->gradientMacro, b) ? 1 : 0;
   }
   ctx.microVisible.clear();
-  if (!back && packets && (p.mode == RenderMode::Composite || levoy)) {
-    std::vector<float> lo, hi;
-    bound_->microRanges(ctx.microDims, lo, hi);
-    const std::vector<float> gradient =
-        levoy ? st_->gradients.blockMaxima(1, ctx.microDims[0], ctx.microDims[1], ctx.microDims[2]) : std::vector<float>{};
-    ctx.microVisible.resize(lo.size());
-    // Bit 0: this 2^3 block can be seen; bit 1: its 4^3 block can (one gather reads both).
-    const int* md = ctx.microDims;
-    for (int k = 0; k < md[2]; ++k)
-      for (int j = 0; j < md[1]; ++j)
-        for (int i = 0; i < md[0]; ++i) {
-          const std::size_t b = (static_cast<std::size_t>(k) * md[1] + j) * md[0] + i;
-          const bool fine = ctx.fineVisible[st_->bricks.fineIndex(2 * i, 2 * j, 2 * k)] != 0;
-          ctx.microVisible[b] = static_cast<std::uint8_t>((fine && canSee(lo[b], hi[b], gradient, b) ? 1 : 0) | (fine ? 2 : 0));
-        }
-  }
+  if (!back && packets && (p.mode == RenderMode::Composite || levoy)) buildMicroLevel(ctx, p, gradientScale);
   ctx.everyFineVisible = std::all_of(ctx.fineVisible.begin(), ctx.fineVisible.end(), [](std::uint8_t v) { return v != 0; });
   // Three spare bytes: the SIMD kernels read a flag as a 4-byte gather.
   for (auto* flags : {&ctx.visible, &ctx.fineVisible, &ctx.macroVisible}) flags->resize(flags->size() + 3, 0);
-  if (!ctx.microVisible.empty()) ctx.microVisible.resize(ctx.microVisible.size() + 3, 0);
+  if (!ctx.microVisible.empty()) ctx.microVisible.resize(ctx.microVisible.size() + 2, 0);
+}
+
+// The 2^3-cell level the packet kernels read for composite and Levoy, one 16-bit word per
+// block (SideContext::microVisible). Bits 8-15: whether each of its 8 cells can be seen (the
+// cell's corner range, and for Levoy their largest gradient); bit 0: any of them. Bits 2-7:
+// for a block that cannot be seen, how many blocks around it on every side cannot either (its
+// Chebyshev distance to the nearest visible one, less 1, at most 63), how far the kernels may
+// jump from it; for Levoy in a block that can, the largest half-width of its samples in 63rds
+// of the radius, rounded up (LevoyLanes::microHalf).
+void RayCaster::buildMicroLevel(SideContext& ctx, const SideParams& p, float gradientScale) {
+  const bool levoy = p.mode == RenderMode::Levoy;
+  std::vector<std::uint32_t> cells;
+  std::vector<float> gradient; // Levoy: per block, the largest gradient of its visible cells
+  int cd[3];
+  bound_->cellVisibility(levoy ? &st_->gradients : nullptr,
+                         [&](float lo, float hi, float g) {
+                           if (!levoy) return ctx.stepTable.anyOpacity(lo, hi);
+                           float half = gradientScale * g;
+                           if (half != half) half = INFINITY; // a NaN gradient: no bound
+                           return p.levoy.color.a > 0.0f && lo <= p.levoy.baseIntensity + half &&
+                                  hi >= p.levoy.baseIntensity - half;
+                         },
+                         ctx.fineVisible.data(), st_->bricks, cd, cells, gradient);
+  int* md = ctx.microDims;
+  for (int a = 0; a < 3; ++a) md[a] = (cd[a] + 1) / 2;
+  const std::size_t blocks = static_cast<std::size_t>(md[0]) * md[1] * md[2];
+  ctx.microVisible.assign(blocks, 0);
+  std::size_t c = 0;
+  for (int k = 0; k < cd[2]; ++k)
+    for (int j = 0; j < cd[1]; ++j)
+      for (int i = 0; i < cd[0]; ++i, ++c) {
+        if (!(cells[c >> 5] >> (c & 31) & 1u)) continue;
+        const std::size_t b = (static_cast<std::size_t>(k >> 1) * md[1] + (j >> 1)) * md[0] + (i >> 1);
+        ctx.microVisible[b] = static_cast<std::uint16_t>(ctx.microVisible[b] | 1u | (1u << (8 + (i & 1) + 2 * (j & 1) + 4 * (k & 1))));
+      }
+  std::vector<std::uint8_t> seen(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) seen[b] = ctx.microVisible[b] & 1;
+  const std::vector<std::uint8_t> distance = chebyshevDistance(seen, md[0], md[1], md[2], 64);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    int high = 0;
+    if (!seen[b]) {
+      high = distance[b] - 1;
+    } else if (levoy) {
+      const double half = static_cast<double>(gradientScale) * gradient[b], radius = p.levoy.radius;
+      high = radius > 0.0 && half < radius ? static_cast<int>(std::ceil(half / radius * 63.0 * (1.0 + 1e-6))) : 63;
+      high = std::clamp(high, 0, 63);
+    }
+    ctx.microVisible[b] = static_cast<std::uint16_t>(ctx.microVisible[b] | (high << 2));
+  }
 }
 
 void RayCaster::prepare(const RenderParams& params, const FrameGeometry& geometry) {
@@ -434,7 +524,7 @@ std::size_t RayCaster::derivedBytes() const {
   if (gradientsValid_) n += st_->gradients.bytes();
   if (bricksValid_) n += st_->bricks.bytes();
   n += st_->microBound.size() * sizeof(float);
-  for (const SideContext* c : {&st_->front, &st_->back}) n += c->visible.size() + c->fineVisible.size() + c->macroVisible.size() + c->microVisible.size() +
+  for (const SideContext* c : {&st_->front, &st_->back}) n += c->visible.size() + c->fineVisible.size() + c->macroVisible.size() + c->microVisible.size() * sizeof(std::uint16_t) +
                                                                  c->levoyFineHalf.size() * sizeof(float);
   return n;
 }

@@ -25,6 +25,8 @@ namespace detail {
 struct MidpointGrid;
 } // namespace detail
 
+struct SideContext;
+
 class RayCaster {
 public:
   RayCaster();
@@ -93,6 +95,7 @@ public:
 
 private:
   void prepareSide(bool back);
+  void buildMicroLevel(SideContext& ctx, const SideParams& p, float gradientScale);
   bool preparePackets();
   void renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* image, int stride, RenderStats* stats) const;
   Rgba finishLane(const Ray& ray, kernels::RayPacket& packet, int lane, RenderStats* stats) const;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <vector>
 
 #include "core/BrickGrid.h"
 #include "core/GradientVolume.h"
@@ -14,6 +16,8 @@
 
 namespace voxlab::core {
 
+using CellTest = std::function<bool(float lo, float hi, float gradient)>;
+
 // The bound volume and its two samplers, type-erased behind a small interface so that only
 // set-up (never a sample) goes through a virtual call.
 struct RayCaster::Bound {
@@ -21,6 +25,13 @@ struct RayCaster::Bound {
   virtual void buildGradients(GradientVolume& g, GradientFilter filter) const = 0;
   virtual void buildBricks(BrickGrid& b) const = 0;
   virtual void microRanges(int dims[3], std::vector<float>& lo, std::vector<float>& hi) const = 0;
+  // A bit per trilinear cell, set where canSee(lowest, highest corner value, largest decoded
+  // corner gradient) holds (the gradient is 0 without `gradients`), for cells whose 4^3 block
+  // of `grid` can be seen (`fine`, per block); dims: cells per axis. With gradients, also per
+  // 2^3 block of cells the largest gradient of its visible cells (0 where none is).
+  virtual void cellVisibility(const GradientVolume* gradients, const CellTest& canSee, const std::uint8_t* fine,
+                              const BrickGrid& grid, int dims[3], std::vector<std::uint32_t>& bits,
+                              std::vector<float>& pairGradient) const = 0;
   virtual void buildBricked() = 0; // the bricked copy trilinear sampling reads
   virtual const void* sampler(Interpolation i) const = 0;
   virtual SegmentFn segment(RenderMode mode, Interpolation i, bool shade, SegmentRule rule) const = 0;

@@ -72,7 +72,7 @@ bool RayCaster::preparePackets() {
     }
   }
   const TransferTable& t = st_->front.stepTable;
-  k.transfer = {st_->front.planeRgb.data(), st_->front.planeA.data(), t.lookupLo(), t.lookupScale(), t.lookupLast(),
+  k.transfer = {st_->front.planeARgb.data(), t.lookupLo(), t.lookupScale(), t.lookupLast(),
                 t.lookupPre()};
   k.shade = plan_.front.shading;
   k.shadeAtVoxels = plan_.front.litAtVoxels;
@@ -92,6 +92,7 @@ bool RayCaster::preparePackets() {
     k.levoy = {lp.baseIntensity, lp.radius, lp.color.a, st_->front.maxGradient, lp.color.r, lp.color.g, lp.color.b,
                st_->front.levoyStepAlpha.data(), SideContext::kLevoyLut};
     if (st_->front.skip && !st_->front.levoyFineHalf.empty()) k.levoy.fineHalf = st_->front.levoyFineHalf.data();
+    k.levoy.microHalf = k.blocks.microVisible != nullptr;
   }
   k.isoValue = side.iso.value;
   k.earlyTerminationAlpha = st_->front.terminationAlpha;

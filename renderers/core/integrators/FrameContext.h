@@ -64,9 +64,9 @@ struct SideContext {
   // Levoy: per 4^3-cell block the largest half-width (value units) any sample in it can have,
   // so a lane farther from the apex value than its block's bound needs no gradient.
   std::vector<float> levoyFineHalf;
-  // The front side's visibility per 2^3-cell block (composite and Levoy on the packet path), and
-  // that level's blocks per axis.
-  std::vector<std::uint8_t> microVisible;
+  // The front side's visibility per 2^3-cell block and its 8 cells (composite and Levoy on the
+  // packet path; RayCaster::buildMicroLevel), and that level's blocks per axis.
+  std::vector<std::uint16_t> microVisible;
   int microDims[3] = {0, 0, 0};
   std::uint64_t visibilityKey = 0;        // what the tables were built for
   bool everyFineVisible = false;          // no 4^3 block is empty: nothing to skip
@@ -78,10 +78,10 @@ struct SideContext {
   std::vector<float> levoyStepAlpha; // opacity-per-unit -> opacity-per-step, 0..1 in kLevoyLut
   HeadlightShader shader;            // set up only when the side shades
   static constexpr int kLevoyLut = 1024;
-  // stepTable for the SIMD kernels: opacity as floats, colour packed as three 10-bit channels
-  // (one gather for the colour; 1/1023 steps stay below an 8-bit pixel's half step).
-  std::vector<float> planeA;
-  std::vector<std::uint32_t> planeRgb;
+  // stepTable for the SIMD kernels, an entry in two words: its opacity (a float's bits) and its
+  // colour packed as three 10-bit channels (1/1023 steps stay below an 8-bit pixel's half
+  // step), so one 64-bit gather reads both.
+  std::vector<std::uint32_t> planeARgb;
 };
 
 // How a side's integrator takes its samples: one point per step, pre-integrated segments, or

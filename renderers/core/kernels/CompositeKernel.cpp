@@ -16,14 +16,15 @@ template <typename T, bool Shade> void composite(const KernelFrame& f, RayPacket
   const DF df;
   const DI di;
   const TransferLanes& tf = f.transfer;
-  compositeMarch<T>(f, p, [&](VF v, VI offset, const Cells& c, MF look, MF& contributes, VF& alpha, VF& r, VF& g,
+  compositeMarch<T>(f, p, [&](VF v, VI offset, const Cells& c, VI /*micro*/, MF look, MF& contributes, VF& alpha, VF& r, VF& g,
                               VF& b) HWY_ATTR __attribute__((always_inline)) {
     const VI e = transferIndex(df, di, tf, v);
-    alpha = hn::GatherIndex(df, tf.a, e);
+    VI a, rgb; // the entry's opacity and colour words, one 64-bit gather
+    gatherPair(di, reinterpret_cast<const std::int32_t*>(tf.aRgb), hn::ShiftLeft<1>(e), a, rgb);
+    alpha = hn::BitCast(df, a);
     contributes = hn::And(look, hn::Gt(alpha, hn::Zero(df)));
     if constexpr (std::is_floating_point_v<T>) contributes = hn::And(contributes, hn::Eq(v, v)); // NaN: transparent
     if (hn::AllFalse(df, contributes)) return false;
-    const VI rgb = hn::GatherIndex(di, reinterpret_cast<const std::int32_t*>(tf.rgb), e);
     const VI ten = hn::Set(di, 1023);
     const VF unit = hn::Set(df, 1.0f / 1023.0f);
     r = hn::Mul(hn::ConvertTo(df, hn::And(rgb, ten)), unit);

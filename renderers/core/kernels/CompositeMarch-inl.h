@@ -2,8 +2,8 @@
 // Levoy's weighting (LevoyKernel) share, as the scalar integrators share compositeMarch. Each
 // lane takes the scalar march's samples at its positions, skips what its 4^3 block cannot show,
 // jumps with the packet through empty space, composites under what it has accumulated and stops
-// at the early-termination opacity. classify(v, offset, cells, look, contributes, alpha, r, g,
-// b) gives the lanes' opacity and colour for one step and returns false when none contributes.
+// at the early-termination opacity. classify(v, offset, cells, micro, look, contributes, alpha,
+// r, g, b), with micro the lanes' words of the 2^3 level (0 without it), gives the lanes' opacity and colour for one step and returns false when none contributes.
 #if defined(VOXLAB_CORE_KERNELS_COMPOSITE_MARCH_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef VOXLAB_CORE_KERNELS_COMPOSITE_MARCH_INL_H_
 #undef VOXLAB_CORE_KERNELS_COMPOSITE_MARCH_INL_H_
@@ -37,30 +37,36 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
     rays.at(hn::Set(df, static_cast<float>(k)));
     const Cells c = locate(df, di, f.volume, rays);
     MF look = active;
-    if (bt.fineVisible) {
-      // One gather for both levels where the micro level is there: its byte holds the 2^3
-      // block's flag (bit 0) and its 4^3 block's (bit 1).
-      MF fine, micro;
-      if (bt.microVisible) {
-        const VI w = hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(bt.microVisible),
-                                      blockIndex<kMicroShift>(di, c, bt.microX, bt.microY));
-        fine = hn::RebindMask(df, hn::Ne(hn::And(w, hn::Set(di, 2)), hn::Zero(di)));
-        micro = hn::RebindMask(df, hn::Ne(hn::And(w, hn::Set(di, 1)), hn::Zero(di)));
-      } else {
-        fine = micro = gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY));
+    VI micro = hn::Zero(di);
+    if (bt.microVisible) {
+      // The lanes' 2^3 blocks' words: bit 0 says whether the block can be seen, bits 8-15
+      // which of its cells; bits 2-7, for a block that cannot, how many blocks around it cannot
+      // either (RayCaster::buildMicroLevel). Where no lane can see its block, the packet jumps
+      // to the nearest face of those empty cubes.
+      const VI w = hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(bt.microVisible),
+                                    hn::ShiftLeft<1>(blockIndex<kMicroShift>(di, c, bt.microX, bt.microY)));
+      micro = w;
+      look = hn::And(active, hn::RebindMask(df, hn::Ne(hn::And(w, hn::Set(di, 1)), hn::Zero(di))));
+      if (hn::AllFalse(df, look)) {
+        const VI reach = hn::And(hn::ShiftRight<2>(w), hn::Set(di, 63));
+        k += jumpSteps(df, di, exit.template boxSteps<kMicroShift>(df, di, rays, c, reach), rays, active, k,
+                       st.samplesSkipped);
+        st.samplesSkipped += count(df, active);
+        continue;
       }
-      look = hn::And(active, fine);
+      look = hn::And(look, cellFlag(df, di, w, c));
+      st.samplesSkipped += count(df, hn::AndNot(look, active));
+      if (hn::AllFalse(df, look)) {
+        ++k;
+        continue;
+      }
+    } else if (bt.fineVisible) {
+      look = hn::And(active, gatherFlag(df, di, bt.fineVisible, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY)));
       if (hn::AllFalse(df, look)) {
         k += jumpInvisible(df, di, bt, exit, rays, c, active, k, st.samplesSkipped,
                            [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.coarseVisible, i); },
                            [&](VI i) HWY_ATTR { return gatherFlag(df, di, bt.macroVisible, i); });
         st.samplesSkipped += count(df, active);
-        continue;
-      }
-      look = hn::And(look, micro); // the lanes' 2^3 blocks, where their 4^3 blocks can be seen
-      if (hn::AllFalse(df, look)) {
-        st.samplesSkipped += count(df, active);
-        ++k;
         continue;
       }
       st.samplesSkipped += count(df, hn::AndNot(look, active));
@@ -70,7 +76,7 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
     st.samplesInterpolated += count(df, look);
     MF contributes = look;
     VF alpha, r, g, b;
-    if (classify(v, offset, c, look, contributes, alpha, r, g, b)) {
+    if (classify(v, offset, c, micro, look, contributes, alpha, r, g, b)) {
       st.samplesContributing += count(df, contributes);
       alpha = hn::IfThenElseZero(contributes, alpha);
       const VF w = hn::Sub(one, A); // acc.under(colour * alpha, alpha)

@@ -29,14 +29,19 @@ template <typename T, bool Shade> void levoy(const KernelFrame& f, RayPacket& p)
   const DI di;
   const LevoyLanes& l = f.levoy;
   const VF one = hn::Set(df, 1.0f), lutScale = hn::Set(df, static_cast<float>(l.lutSize - 1));
-  compositeMarch<T>(f, p, [&](VF v, VI offset, const Cells& c, MF look, MF& contributes, VF& alpha, VF& r, VF& g,
+  const VF microStep = hn::Set(df, l.radius / 63.0f * (1.0f + 1e-5f));
+  compositeMarch<T>(f, p, [&](VF v, VI offset, const Cells& c, VI micro, MF look, MF& contributes, VF& alpha, VF& r, VF& g,
                               VF& b) HWY_ATTR __attribute__((always_inline)) {
     // The half-width never exceeds the radius (no gradient exceeds the largest), so only lanes
     // within the radius of the apex value need their gradient.
-    // Tighter where the block tables are: the half-width the lane's 4^3 block allows.
-    const VF bound = l.fineHalf ? hn::Min(hn::Set(df, l.radius),
-                                          hn::GatherIndex(df, l.fineHalf, blockIndex<kFineShift>(di, c, f.blocks.fineX, f.blocks.fineY)))
-                                : hn::Set(df, l.radius);
+    // Tighter where the block tables are: the half-width the lane's 2^3 block allows (in 63rds
+    // of the radius, rounded up, in bits 2-7 of its word), else its 4^3 block's.
+    VF bound = hn::Set(df, l.radius);
+    if (l.microHalf) {
+      bound = hn::Min(bound, hn::Mul(hn::ConvertTo(df, hn::And(hn::ShiftRight<2>(micro), hn::Set(di, 63))), microStep));
+    } else if (l.fineHalf) {
+      bound = hn::Min(bound, hn::GatherIndex(df, l.fineHalf, blockIndex<kFineShift>(di, c, f.blocks.fineX, f.blocks.fineY)));
+    }
     const MF near = hn::And(look, hn::Le(hn::Abs(hn::Sub(v, hn::Set(df, l.base))), bound));
     if (hn::AllFalse(df, near)) return false;
     VF gx, gy, gz, nx, ny, nz;

@@ -36,9 +36,11 @@ struct BlockTables {
   // A macro level of 32^3-cell blocks, looked at only where a brick is empty, for long jumps.
   const std::uint8_t* macroVisible = nullptr;
   const float* macroBound = nullptr;
-  // The finest level, 2^3-cell blocks: a lane whose block is invisible is not interpolated
-  // (composite and Levoy). Null: not used.
-  const std::uint8_t* microVisible = nullptr;
+  // The finest level, a 16-bit word per 2^3-cell block with a bit per cell (composite and
+  // Levoy; RayCaster::buildMicroLevel): a lane whose cell cannot be seen is not interpolated,
+  // and where no lane's block can be seen the packet jumps by the empty cube around each
+  // lane's block that the word gives. Null: not used (the 4^3, brick and macro levels are).
+  const std::uint16_t* microVisible = nullptr;
   const float* microBound = nullptr; // projections: the block's maximum (MIP) or minimum (MinIP)
   std::int32_t microX = 1, microY = 1;
   std::int32_t coarseX = 1, coarseY = 1; // bricks per row / per slice row count
@@ -52,9 +54,9 @@ struct GradientLayout {
   float scale = 0; // GradientVolume::decodeScale()
 };
 
-struct TransferLanes { // a TransferTable as two planes: packed colour and opacity
-  const std::uint32_t* rgb = nullptr; // r | g << 10 | b << 20, each 0..1023
-  const float* a = nullptr;
+struct TransferLanes { // a TransferTable for the kernels
+  // Per entry two words: the opacity's float bits, then r | g << 10 | b << 20 (each 0..1023).
+  const std::uint32_t* aRgb = nullptr;
   float lo = 0, scale = 0, last = 0, pre = 1; // TransferTable's lookupLo/Scale/Last/Pre
 };
 
@@ -75,6 +77,9 @@ struct LevoyLanes {
   // Per 4^3-cell block (BlockTables' fine level): the largest half-width a sample there can
   // have (value units). Null: the radius bounds every block.
   const float* fineHalf = nullptr;
+  // Bits 2-7 of a visible 2^3 block's word in BlockTables::microVisible: the largest half-width
+  // there, in 63rds of the radius, rounded up (63: the radius). Used instead of fineHalf.
+  bool microHalf = false;
 };
 
 struct KernelFrame {

@@ -67,13 +67,14 @@ HWY_INLINE void locateAxis(DF df, DI di, VF p, float hi, std::int32_t last, VI& 
   f = hn::Sub(p, hn::ConvertTo(df, i));
 }
 
-HWY_INLINE Cells locate(DF df, DI di, const VolumeLayout& v, const Rays& r) {
+HWY_INLINE Cells locateAt(DF df, DI di, const VolumeLayout& v, VF x, VF y, VF z) {
   Cells c;
-  locateAxis(df, di, r.px, v.hi[0], v.last[0], c.i, c.fx);
-  locateAxis(df, di, r.py, v.hi[1], v.last[1], c.j, c.fy);
-  locateAxis(df, di, r.pz, v.hi[2], v.last[2], c.k, c.fz);
+  locateAxis(df, di, x, v.hi[0], v.last[0], c.i, c.fx);
+  locateAxis(df, di, y, v.hi[1], v.last[1], c.j, c.fy);
+  locateAxis(df, di, z, v.hi[2], v.last[2], c.k, c.fz);
   return c;
 }
+HWY_INLINE Cells locate(DF df, DI di, const VolumeLayout& v, const Rays& r) { return locateAt(df, di, v, r.px, r.py, r.pz); }
 
 // Element offset of each lane's cell corner (0, 0, 0) in the bricked copy.
 HWY_INLINE VI cellOffset(DI di, const VolumeLayout& v, const Cells& c) {
@@ -96,6 +97,13 @@ template <int Shift> HWY_INLINE VI blockIndex(DI di, const Cells& c, std::int32_
 HWY_INLINE MF gatherFlag(DF df, DI di, const std::uint8_t* table, VI index) {
   const VI w = hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(table), index);
   return hn::RebindMask(df, hn::Ne(hn::And(w, hn::Set(di, 0xFF)), hn::Zero(di)));
+}
+
+// Each lane's cell bit in its 2^3 block's word (BlockTables::microVisible, bits 8-15).
+HWY_INLINE MF cellFlag(DF df, DI di, VI word, const Cells& c) {
+  const VI one = hn::Set(di, 1);
+  const VI bit = hn::Add(hn::Add(hn::And(c.i, one), hn::ShiftLeft<1>(hn::And(c.j, one))), hn::ShiftLeft<2>(hn::And(c.k, one)));
+  return hn::RebindMask(df, hn::Ne(hn::And(hn::operator>>(word, hn::Add(bit, hn::Set(di, 8))), one), hn::Zero(di)));
 }
 
 HWY_INLINE VF lerp(VF a, VF b, VF t) { return hn::Add(a, hn::Mul(t, hn::Sub(b, a))); }
@@ -307,15 +315,27 @@ struct BrickExit {
     return hn::Min(hn::Min(axis(c.i, r.px, posX, moveX, invDx), axis(c.j, r.py, posY, moveY, invDy)),
                    axis(c.k, r.pz, posZ, moveZ, invDz));
   }
+  // The same to the face of the cube of `reach` more blocks on every side of the lane's block.
+  template <int Shift> HWY_INLINE VF boxSteps(DF df, DI di, const Rays& r, const Cells& c, VI reach) const {
+    const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
+    const VI up = hn::Add(reach, hn::Set(di, 1)), down = hn::Neg(reach);
+    auto axis = [&](VI cell, VF p, hn::Mask<DF> pos, hn::Mask<DF> move, VF inv) HWY_ATTR {
+      const VI block = hn::Add(hn::ShiftRight<Shift>(cell), hn::IfThenElse(hn::RebindMask(di, pos), up, down));
+      const VF t = hn::Mul(hn::Sub(hn::ConvertTo(df, hn::ShiftLeft<Shift>(block)), p), inv);
+      return hn::IfThenElse(move, hn::Max(t, hn::Zero(df)), inf);
+    };
+    return hn::Min(hn::Min(axis(c.i, r.px, posX, moveX, invDx), axis(c.j, r.py, posY, moveY, invDy)),
+                   axis(c.k, r.pz, posZ, moveZ, invDz));
+  }
 };
 
 // How far all lanes may jump: every active lane stays within its block of 2^Shift cells for
 // the samples it skips (at least one step), and how many samples of active lanes that skips.
-template <int Shift>
-HWY_INLINE std::int32_t jumpSteps(DF df, DI di, const BrickExit& exit, const Rays& r, const Cells& c, MF active,
-                                  std::int32_t k, std::uint64_t& skipped) {
+// `toExit`: each lane's steps to the face of the empty region it is in.
+HWY_INLINE std::int32_t jumpSteps(DF df, DI di, VF toExit, const Rays& r, MF active, std::int32_t k,
+                                  std::uint64_t& skipped) {
   const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
-  const VF s = hn::IfThenElse(active, exit.template steps<Shift>(df, di, r, c), inf);
+  const VF s = hn::IfThenElse(active, toExit, inf);
   const float m = hn::GetLane(hn::MinOfLanes(df, s));
   const std::int32_t jump = m >= 1.0f ? (m < 1e6f ? static_cast<std::int32_t>(m) : 1000000) : 1;
   if (jump > 1) { // samples k+1 .. k+jump-1 of the active lanes that still have them
@@ -324,6 +344,11 @@ HWY_INLINE std::int32_t jumpSteps(DF df, DI di, const BrickExit& exit, const Ray
     skipped += static_cast<std::uint64_t>(hn::GetLane(hn::SumOfLanes(di, n)));
   }
   return jump;
+}
+template <int Shift>
+HWY_INLINE std::int32_t jumpSteps(DF df, DI di, const BrickExit& exit, const Rays& r, const Cells& c, MF active,
+                                  std::int32_t k, std::uint64_t& skipped) {
+  return jumpSteps(df, di, exit.template steps<Shift>(df, di, r, c), r, active, k, skipped);
 }
 
 // Where no active lane can see its 4^3 block: the widest empty block around them decides the
