@@ -328,12 +328,6 @@ void RayCaster::prepareSide(bool back) {
   for (std::size_t b = 0; b < bg.fineCount(); ++b) {
     ctx.fineVisible[b] = canSee(bg.fineMinimum(b), bg.fineMaximum(b), st_->gradientFine, b) ? 1 : 0;
   }
-  if (levoy) {
-    ctx.levoyFineHalf.resize(bg.fineCount());
-    for (std::size_t b = 0; b < bg.fineCount(); ++b) ctx.levoyFineHalf[b] = gradientScale * st_->gradientFine[b];
-  } else {
-    ctx.levoyFineHalf.clear();
-  }
   ctx.macroVisible.resize(bg.macroCount());
   for (std::size_t b = 0; b < bg.macroCount(); ++b) {
     ctx.macroVisible[b] = canSee(bg.macroMinimum(b), bg.macroMaximum(b), st_->gradientMacro, b) ? 1 : 0;
@@ -341,6 +335,13 @@ void RayCaster::prepareSide(bool back) {
   ctx.microVisible.clear();
   if (!back && packets && (p.mode == RenderMode::Composite || levoy)) buildMicroLevel(ctx, p, gradientScale);
   ctx.everyFineVisible = std::all_of(ctx.fineVisible.begin(), ctx.fineVisible.end(), [](std::uint8_t v) { return v != 0; });
+  // Levoy's half-width per 4^3 block, for the kernels that do not read the micro level's own
+  // (no micro level, or every 4^3 block visible, so no table is read: RayCasterPackets).
+  ctx.levoyFineHalf.clear();
+  if (levoy && (ctx.microVisible.empty() || ctx.everyFineVisible)) {
+    ctx.levoyFineHalf.resize(bg.fineCount());
+    for (std::size_t b = 0; b < bg.fineCount(); ++b) ctx.levoyFineHalf[b] = gradientScale * st_->gradientFine[b];
+  }
   // Three spare bytes: the SIMD kernels read a flag as a 4-byte gather.
   for (auto* flags : {&ctx.visible, &ctx.fineVisible, &ctx.macroVisible}) flags->resize(flags->size() + 3, 0);
   if (!ctx.microVisible.empty()) ctx.microVisible.resize(ctx.microVisible.size() + 2, 0);
