@@ -20,7 +20,7 @@ template <typename T, bool Shade> void composite(const KernelFrame& f, RayPacket
                               VF& b) HWY_ATTR __attribute__((always_inline)) {
     const VI e = transferIndex(df, di, tf, v);
     VI a, rgb; // the entry's opacity and colour words, one 64-bit gather
-    gatherPair(di, reinterpret_cast<const std::int32_t*>(tf.aRgb), hn::ShiftLeft<1>(e), a, rgb);
+    gatherPairLanes(di, tf.aRgb, hn::ShiftLeft<1>(e), look, a, rgb);
     alpha = hn::BitCast(df, a);
     contributes = hn::And(look, hn::Gt(alpha, hn::Zero(df)));
     if constexpr (std::is_floating_point_v<T>) contributes = hn::And(contributes, hn::Eq(v, v)); // NaN: transparent
@@ -32,12 +32,12 @@ template <typename T, bool Shade> void composite(const KernelFrame& f, RayPacket
     b = hn::Mul(hn::ConvertTo(df, hn::And(hn::ShiftRight<20>(rgb), ten)), unit);
     if constexpr (Shade) { // only where something contributes
       if (f.shadeAtVoxels) {
-        shadeAtCorners(df, di, f.gradients, f.shading, offset, c, r, g, b);
+        shadeAtCorners(df, di, f.gradients, f.shading, offset, c, contributes, r, g, b);
       } else {
         VF gx, gy, gz, nx, ny, nz;
-        gradient(df, di, f.gradients, offset, c, gx, gy, gz);
+        gradient(df, di, f.gradients, offset, c, contributes, gx, gy, gz);
         toWorld(df, f.shading.normalFromIndex, gx, gy, gz, nx, ny, nz);
-        shade(df, di, f.shading, nx, ny, nz, r, g, b);
+        shade(df, di, f.shading, nx, ny, nz, contributes, r, g, b);
       }
     }
     return true;

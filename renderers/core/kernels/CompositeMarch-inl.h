@@ -43,8 +43,10 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
       // which of its cells; bits 2-7, for a block that cannot, how many blocks around it cannot
       // either (RayCaster::buildMicroLevel). Where no lane can see its block, the packet jumps
       // to the nearest face of those empty cubes.
-      const VI w = hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(bt.microVisible),
-                                    hn::ShiftLeft<1>(blockIndex<kMicroShift>(di, c, bt.microX, bt.microY)));
+      constexpr std::int32_t word[1] = {0};
+      VI words[1];
+      gatherWords<2>(di, bt.microVisible, blockIndex<kMicroShift>(di, c, bt.microX, bt.microY), word, active, words);
+      const VI w = words[0];
       micro = w;
       look = hn::And(active, hn::RebindMask(df, hn::Ne(hn::And(w, hn::Set(di, 1)), hn::Zero(di))));
       if (hn::AllFalse(df, look)) {
@@ -72,7 +74,7 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
       st.samplesSkipped += count(df, hn::AndNot(look, active));
     }
     const VI offset = cellOffset(di, f.volume, c);
-    const VF v = trilinear<T>(df, di, f.volume.data, offset, c);
+    const VF v = trilinear<T>(df, di, f.volume.data, offset, c, look);
     st.samplesInterpolated += count(df, look);
     MF contributes = look;
     VF alpha, r, g, b;

@@ -45,7 +45,7 @@ template <typename T, bool Shade> void levoy(const KernelFrame& f, RayPacket& p)
     const MF near = hn::And(look, hn::Le(hn::Abs(hn::Sub(v, hn::Set(df, l.base))), bound));
     if (hn::AllFalse(df, near)) return false;
     VF gx, gy, gz, nx, ny, nz;
-    gradient(df, di, f.gradients, offset, c, gx, gy, gz);
+    gradient(df, di, f.gradients, offset, c, near, gx, gy, gz);
     toWorld(df, f.shading.normalFromIndex, gx, gy, gz, nx, ny, nz);
     const VF unit = levoyOpacity(df, l, v, lengthFrom(df, squaredLength(nx, ny, nz), nx, ny, nz));
     contributes = hn::And(near, hn::Gt(unit, hn::Zero(df)));
@@ -53,13 +53,13 @@ template <typename T, bool Shade> void levoy(const KernelFrame& f, RayPacket& p)
     if (hn::AllFalse(df, contributes)) return false;
     // levoyStepAlpha: per-unit opacity to per-step, through its table.
     const VI e = hn::ConvertTo(di, hn::Add(hn::Mul(hn::Min(unit, one), lutScale), hn::Set(df, 0.5f)));
-    alpha = hn::GatherIndex(df, l.stepAlpha, hn::IfThenElseZero(hn::RebindMask(di, contributes), e));
+    alpha = hn::BitCast(df, gatherLanes(di, l.stepAlpha, hn::IfThenElseZero(hn::RebindMask(di, contributes), e), contributes));
     r = hn::Set(df, l.r), g = hn::Set(df, l.g), b = hn::Set(df, l.b);
     if constexpr (Shade) {
       if (f.shadeAtVoxels) {
-        shadeAtCorners(df, di, f.gradients, f.shading, offset, c, r, g, b);
+        shadeAtCorners(df, di, f.gradients, f.shading, offset, c, contributes, r, g, b);
       } else {
-        shade(df, di, f.shading, nx, ny, nz, r, g, b);
+        shade(df, di, f.shading, nx, ny, nz, contributes, r, g, b);
       }
     }
     return true;

@@ -43,7 +43,7 @@ template <typename T, bool Max> void project(const KernelFrame& f, RayPacket& p)
       const Cells c = locate(df, di, f.volume, rays);
       MF look = active;
       if (bt.fineBound) {
-        look = hn::And(active, beats(hn::GatherIndex(df, bt.fineBound, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY)), best));
+        look = hn::And(active, beats(hn::BitCast(df, gatherLanes(di, bt.fineBound, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY), active)), best));
         if (hn::AllFalse(df, look)) {
           const std::int32_t jump =
               jumpInvisible(df, di, bt, exit, rays, c, active, k, skipped,
@@ -54,7 +54,7 @@ template <typename T, bool Max> void project(const KernelFrame& f, RayPacket& p)
           continue;
         }
         if (bt.microBound) { // the lanes' 2^3 blocks, where their 4^3 blocks can still win
-          look = hn::And(look, beats(hn::GatherIndex(df, bt.microBound, blockIndex<kMicroShift>(di, c, bt.microX, bt.microY)), best));
+          look = hn::And(look, beats(hn::BitCast(df, gatherLanes(di, bt.microBound, blockIndex<kMicroShift>(di, c, bt.microX, bt.microY), look)), best));
           if (hn::AllFalse(df, look)) {
             skipped += count(df, active);
             k += stride;
@@ -63,7 +63,7 @@ template <typename T, bool Max> void project(const KernelFrame& f, RayPacket& p)
         }
         skipped += count(df, hn::AndNot(look, active));
       }
-      const VF v = trilinear<T>(df, di, f.volume.data, cellOffset(di, f.volume, c), c);
+      const VF v = trilinear<T>(df, di, f.volume.data, cellOffset(di, f.volume, c), c, look);
       st.samplesInterpolated += count(df, look);
       const MF wins = hn::And(look, beats(v, best));
       if (!seeding) st.samplesContributing += count(df, wins);

@@ -12,6 +12,7 @@
 #endif
 
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -125,24 +126,90 @@ HWY_INLINE void gatherPair(DI di, const std::int32_t* base, VI index, VI& first,
 #endif
 }
 
+// One hardware gather per row: the 4-byte words at byte `rows[r]` past element `offset` (of
+// Size bytes) from `base`, on every lane.
+template <int Size, int N> HWY_INLINE void gatherRows(DI di, const void* base, VI offset, const std::int32_t (&rows)[N], VI (&out)[N]) {
+  const auto* words = static_cast<const std::int32_t*>(base);
+  if constexpr (Size == 4) { // element indices: no byte offset to overflow
+    for (int r = 0; r < N; ++r) out[r] = hn::GatherIndex(di, words, hn::Add(offset, hn::Set(di, rows[r] / 4)));
+  } else {
+    const VI bytes = hn::Mul(offset, hn::Set(di, Size));
+    for (int r = 0; r < N; ++r) out[r] = hn::GatherOffset(di, words, hn::Add(bytes, hn::Set(di, rows[r])));
+  }
+}
+
+// gatherRows for the lanes of `lanes` (others may read as 0). On AVX-512, where few lanes are
+// on, the words are read lane by lane with masked broadcasts: on the VM of docs/performance.md a
+// vpgatherdd costs about 22 cycles whatever its mask, a lane's broadcast about one, and a step
+// usually needs few lanes. Elsewhere, or with many lanes on, one hardware gather per row.
+template <int Size, int N>
+HWY_INLINE void gatherWords(DI di, const void* base, VI offset, const std::int32_t (&rows)[N], MF lanes, VI (&out)[N]) {
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+  // A lane costs about N + 2 cycles (its offset, N loads and N broadcasts), a gather about 22.
+  if (__builtin_popcount(static_cast<unsigned>(lanes.raw)) * (N + 2) > 22 * N) {
+    gatherRows<Size>(di, base, offset, rows, out);
+    return;
+  }
+  alignas(64) std::int32_t o[16];
+  hn::Store(offset, di, o);
+  __m512i w[N];
+  for (int r = 0; r < N; ++r) w[r] = _mm512_setzero_si512();
+  const char* b = static_cast<const char*>(base);
+  for (unsigned m = static_cast<unsigned>(lanes.raw); m != 0; m &= m - 1) {
+    const __mmask16 bit = static_cast<__mmask16>(m & (0u - m));
+    const char* at = b + static_cast<std::ptrdiff_t>(o[__builtin_ctz(m)]) * Size;
+    for (int r = 0; r < N; ++r) {
+      std::int32_t word;
+      std::memcpy(&word, at + rows[r], sizeof word);
+      w[r] = _mm512_mask_set1_epi32(w[r], bit, word);
+    }
+  }
+  for (int r = 0; r < N; ++r) out[r] = VI{w[r]};
+#else
+  (void)lanes;
+  gatherRows<Size>(di, base, offset, rows, out);
+#endif
+}
+
+// The 4-byte word at element `index` of `table` for the lanes of `lanes` (others may read 0).
+HWY_INLINE VI gatherLanes(DI di, const void* table, VI index, MF lanes) {
+  constexpr std::int32_t rows[1] = {0};
+  VI w[1];
+  gatherWords<4>(di, table, index, rows, lanes, w);
+  return w[0];
+}
+// gatherPair for the lanes of `lanes` only.
+HWY_INLINE void gatherPairLanes(DI di, const void* table, VI index, MF lanes, VI& first, VI& second) {
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+  constexpr std::int32_t rows[2] = {0, 4};
+  VI w[2];
+  gatherWords<4>(di, table, index, rows, lanes, w);
+  first = w[0], second = w[1];
+#else
+  (void)lanes;
+  gatherPair(di, static_cast<const std::int32_t*>(table), index, first, second);
+#endif
+}
+
 // The trilinear value at each lane's cell, for 16-bit, 8-bit and float voxels.
-template <typename T> HWY_INLINE VF trilinear(DF df, DI di, const void* data, VI offset, const Cells& c) {
+// Only the lanes of `lanes` are sure to be reconstructed; others may read as 0.
+template <typename T> HWY_INLINE VF trilinear(DF df, DI di, const void* data, VI offset, const Cells& c, MF lanes) {
   if constexpr (std::is_same_v<T, float>) {
-    const auto* p = static_cast<const std::int32_t*>(data);
-    auto row = [&](int o) HWY_ATTR { // the corners at o and o + 1 as one pair gather, lerped in x
+    auto row = [&](int o) HWY_ATTR { // the corners at o and o + 1 as one pair, lerped in x
       VI a, b;
-      gatherPair(di, p, hn::Add(offset, hn::Set(di, o)), a, b);
+      gatherPairLanes(di, data, hn::Add(offset, hn::Set(di, o)), lanes, a, b);
       return lerp(hn::BitCast(df, a), hn::BitCast(df, b), c.fx);
     };
     constexpr int dy = kEdge, dz = kEdge * kEdge;
     const VF c00 = row(0), c10 = row(dy), c01 = row(dz), c11 = row(dz + dy);
     return lerp(lerp(c00, c10, c.fy), lerp(c01, c11, c.fy), c.fz);
   } else {
-    // The x-neighbouring corners of a row as one 4-byte gather, split into its two voxels.
-    const auto* base = static_cast<const std::int32_t*>(data);
-    const VI bytes = sizeof(T) == 2 ? hn::ShiftLeft<1>(offset) : offset;
-    auto pairLerp = [&](int elements) HWY_ATTR {
-      const VI w = hn::GatherOffset(di, base, hn::Add(bytes, hn::Set(di, elements * static_cast<int>(sizeof(T)))));
+    // The x-neighbouring corners of a row as one 4-byte word, split into its two voxels.
+    constexpr int dy = kEdge, dz = kEdge * kEdge, size = static_cast<int>(sizeof(T));
+    constexpr std::int32_t rows[4] = {0, dy * size, dz * size, (dz + dy) * size};
+    VI words[4];
+    gatherWords<size>(di, data, offset, rows, lanes, words);
+    auto pairLerp = [&](VI w) HWY_ATTR {
       VI lo, hi;
       if constexpr (std::is_same_v<T, std::int16_t>) {
         lo = hn::ShiftRight<16>(hn::ShiftLeft<16>(w));
@@ -157,8 +224,7 @@ template <typename T> HWY_INLINE VF trilinear(DF df, DI di, const void* data, VI
       const VF a = hn::ConvertTo(df, lo);
       return hn::Add(a, hn::Mul(c.fx, hn::Sub(hn::ConvertTo(df, hi), a)));
     };
-    constexpr int dy = kEdge, dz = kEdge * kEdge;
-    const VF x00 = pairLerp(0), x10 = pairLerp(dy), x01 = pairLerp(dz), x11 = pairLerp(dz + dy);
+    const VF x00 = pairLerp(words[0]), x10 = pairLerp(words[1]), x01 = pairLerp(words[2]), x11 = pairLerp(words[3]);
     return lerp(lerp(x00, x10, c.fy), lerp(x01, x11, c.fy), c.fz);
   }
 }
@@ -169,7 +235,7 @@ template <typename T> HWY_INLINE VF trilinear(DF df, DI di, const void* data, VI
 struct GradientCorner {
   VF x, y, z;
 };
-HWY_INLINE void gradientCorners(DF df, DI di, const GradientLayout& g, VI offset, GradientCorner k[8]) {
+HWY_INLINE void gradientCorners(DF df, DI di, const GradientLayout& g, VI offset, MF lanes, GradientCorner k[8]) {
   const VF scale = hn::Set(df, g.scale);
   const auto* base = reinterpret_cast<const std::int32_t*>(g.data);
   auto decode = [&](VI w) HWY_ATTR {
@@ -181,17 +247,24 @@ HWY_INLINE void gradientCorners(DF df, DI di, const GradientLayout& g, VI offset
   };
   constexpr int dy = kEdge, dz = kEdge * kEdge;
   VI w[8];
+#if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
+  (void)base;
+  constexpr std::int32_t rows[8] = {0, 4, 4 * dy, 4 * dy + 4, 4 * dz, 4 * dz + 4, 4 * (dz + dy), 4 * (dz + dy) + 4};
+  gatherWords<4>(di, g.data, offset, rows, lanes, w);
+#else
+  (void)lanes;
   gatherPair(di, base, offset, w[0], w[1]);
   gatherPair(di, base, hn::Add(offset, hn::Set(di, dy)), w[2], w[3]);
   gatherPair(di, base, hn::Add(offset, hn::Set(di, dz)), w[4], w[5]);
   gatherPair(di, base, hn::Add(offset, hn::Set(di, dz + dy)), w[6], w[7]);
+#endif
   for (int i = 0; i < 8; ++i) k[i] = decode(w[i]);
 }
 
 // The interpolated index-space gradient: the corners lerped as GradientVolume::sampleCell does.
-HWY_INLINE void gradient(DF df, DI di, const GradientLayout& g, VI offset, const Cells& c, VF& gx, VF& gy, VF& gz) {
+HWY_INLINE void gradient(DF df, DI di, const GradientLayout& g, VI offset, const Cells& c, MF lanes, VF& gx, VF& gy, VF& gz) {
   GradientCorner k[8];
-  gradientCorners(df, di, g, offset, k);
+  gradientCorners(df, di, g, offset, lanes, k);
   auto axis = [&](VF GradientCorner::*a) HWY_ATTR {
     const VF c00 = lerp(k[0].*a, k[1].*a, c.fx), c10 = lerp(k[2].*a, k[3].*a, c.fx);
     const VF c01 = lerp(k[4].*a, k[5].*a, c.fx), c11 = lerp(k[6].*a, k[7].*a, c.fx);
@@ -228,7 +301,7 @@ HWY_INLINE VF lengthFrom(DF df, VF len2, VF x, VF y, VF z) {
 
 // HeadlightShader::factors on every lane: two-sided Blinn-Phong with the light at the eye,
 // reduced to the colour factor (ambient + diffuse) and the added highlight.
-HWY_INLINE void shadeFactors(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz, VF& f, VF& spec) {
+HWY_INLINE void shadeFactors(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz, MF lanes, VF& f, VF& spec) {
   const VF len2 = squaredLength(nx, ny, nz);
   const VF ndote = hn::Add(hn::Add(hn::Mul(nx, hn::Set(df, s.toLight[0])), hn::Mul(ny, hn::Set(df, s.toLight[1]))),
                            hn::Mul(nz, hn::Set(df, s.toLight[2])));
@@ -240,7 +313,9 @@ HWY_INLINE void shadeFactors(DF df, DI di, const ShadingParams& s, VF nx, VF ny,
   VI i = hn::ConvertTo(di, x);
   const auto top = hn::Gt(i, hn::Set(di, s.highlightSize - 1));
   i = hn::IfThenElse(top, hn::Zero(di), hn::Max(i, hn::Zero(di)));
-  const VF t0 = hn::GatherIndex(df, s.highlight, i), t1 = hn::GatherIndex(df, s.highlight, hn::Add(i, hn::Set(di, 1)));
+  VI w0, w1;
+  gatherPairLanes(di, s.highlight, i, lanes, w0, w1);
+  const VF t0 = hn::BitCast(df, w0), t1 = hn::BitCast(df, w1);
   VF highlight = hn::Add(t0, hn::Mul(hn::Sub(x, hn::ConvertTo(df, i)), hn::Sub(t1, t0)));
   highlight = hn::IfThenElse(hn::RebindMask(df, top), hn::Set(df, s.highlight[s.highlightSize]), highlight);
   const auto lit = hn::Gt(len2, hn::Set(df, s.flat2));
@@ -258,9 +333,9 @@ HWY_INLINE void applyShade(DF df, VF f, VF spec, VF& r, VF& g, VF& b) {
 }
 
 // HeadlightShader::shade on every lane, at the interpolated normal.
-HWY_INLINE void shade(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz, VF& r, VF& g, VF& b) {
+HWY_INLINE void shade(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz, MF lanes, VF& r, VF& g, VF& b) {
   VF f, spec;
-  shadeFactors(df, di, s, nx, ny, nz, f, spec);
+  shadeFactors(df, di, s, nx, ny, nz, lanes, f, spec);
   applyShade(df, f, spec, r, g, b);
 }
 
@@ -268,9 +343,9 @@ HWY_INLINE void shade(DF df, DI di, const ShadingParams& s, VF nx, VF ny, VF nz,
 // weighted trilinearly in the scalar order (detail::shaded: corner k's weight as a product,
 // summed k = 0..7), then applied once.
 HWY_INLINE void shadeAtCorners(DF df, DI di, const GradientLayout& gl, const ShadingParams& s, VI offset, const Cells& c,
-                               VF& r, VF& g, VF& b) {
+                               MF lanes, VF& r, VF& g, VF& b) {
   GradientCorner k[8];
-  gradientCorners(df, di, gl, offset, k);
+  gradientCorners(df, di, gl, offset, lanes, k);
   const VF one = hn::Set(df, 1.0f);
   const VF wx[2] = {hn::Sub(one, c.fx), c.fx}, wy[2] = {hn::Sub(one, c.fy), c.fy}, wz[2] = {hn::Sub(one, c.fz), c.fz};
   VF lit = hn::Zero(df), added = hn::Zero(df);
@@ -278,7 +353,7 @@ HWY_INLINE void shadeAtCorners(DF df, DI di, const GradientLayout& gl, const Sha
     const VF w = hn::Mul(hn::Mul(wx[i & 1], wy[(i >> 1) & 1]), wz[(i >> 2) & 1]);
     VF nx, ny, nz, f, spec;
     toWorld(df, s.normalFromIndex, k[i].x, k[i].y, k[i].z, nx, ny, nz);
-    shadeFactors(df, di, s, nx, ny, nz, f, spec);
+    shadeFactors(df, di, s, nx, ny, nz, lanes, f, spec);
     lit = hn::Add(lit, hn::IfThenZeroElse(hn::Eq(w, hn::Zero(df)), hn::Mul(w, f)));
     added = hn::Add(added, hn::IfThenZeroElse(hn::Eq(w, hn::Zero(df)), hn::Mul(w, spec)));
   }
