@@ -25,3 +25,12 @@ set_target_properties(voxlab_bench_converge PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 add_executable(voxlab_bench_normals normal_bench.cpp)
 target_link_libraries(voxlab_bench_normals PRIVATE voxlab_core voxlab_warnings)
 set_target_properties(voxlab_bench_normals PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# What a gather costs against reading lanes one by one, per SIMD target (issue 9): the numbers
+# behind gatherWords' and gatherPair's choice per target. x86 only (its intrinsics).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  add_executable(voxlab_bench_gathers gather_bench.cpp)
+  target_link_libraries(voxlab_bench_gathers PRIVATE voxlab_warnings)
+  target_compile_options(voxlab_bench_gathers PRIVATE -O3) # as the kernels are built
+  set_target_properties(voxlab_bench_gathers PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
