@@ -43,10 +43,7 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
       // which of its cells; bits 2-7, for a block that cannot, how many blocks around it cannot
       // either (RayCaster::buildMicroLevel). Where no lane can see its block, the packet jumps
       // to the nearest face of those empty cubes.
-      constexpr std::int32_t word[1] = {0};
-      VI words[1];
-      gatherWords<2>(di, bt.microVisible, blockIndex<kMicroShift>(di, c, bt.microX, bt.microY), word, active, words);
-      const VI w = words[0];
+      const VI w = gatherLanes<2>(di, bt.microVisible, blockIndex<kMicroShift>(di, c, bt.microX, bt.microY), active);
       micro = w;
       look = hn::And(active, hn::RebindMask(df, hn::Ne(hn::And(w, hn::Set(di, 1)), hn::Zero(di))));
       if (hn::AllFalse(df, look)) {

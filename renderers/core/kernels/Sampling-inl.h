@@ -179,11 +179,12 @@ HWY_INLINE void gatherWords(DI di, const void* base, VI offset, const std::int32
 #endif
 }
 
-// The 4-byte word at element `index` of `table` for the lanes of `lanes` (others may read 0).
-HWY_INLINE VI gatherLanes(DI di, const void* table, VI index, MF lanes) {
+// The 4-byte word at element `index` of `table`, of Size-byte elements (a table of 2-byte
+// elements is padded by two bytes), for the lanes of `lanes` (others may read 0).
+template <int Size = 4> HWY_INLINE VI gatherLanes(DI di, const void* table, VI index, MF lanes) {
   constexpr std::int32_t rows[1] = {0};
   VI w[1];
-  gatherWords<4>(di, table, index, rows, lanes, w);
+  gatherWords<Size>(di, table, index, rows, lanes, w);
   return w[0];
 }
 // gatherPair for the lanes of `lanes` only.
