@@ -186,6 +186,10 @@ TEST_CASE("file dialogs start in the folder the last one used", "[ui][gl][contro
   onNextModal<ScreenshotDialog>([&](ScreenshotDialog* d) {
     onNextModal<QFileDialog>([&](QFileDialog* f) {
       shotDialogDir = f->directory().absolutePath();
+      // Qt's own dialog leaves its file name field alone in selectFile while that field has the
+      // focus, which it may or may not have by now (about 1 run in 6 under load kept the
+      // initial voxlab.png in the last folder): take the focus away first.
+      if (QWidget* focused = f->focusWidget()) focused->clearFocus();
       f->selectFile(shot);
       QMetaObject::invokeMethod(f, "accept"); // the Save button
     });
