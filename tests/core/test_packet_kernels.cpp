@@ -193,23 +193,27 @@ TEST_CASE("frame statistics follow the render plan", "[core][packets]") {
 TEST_CASE("the plan's early-termination flag drives both paths", "[core][packets][plan]") {
   // With a low threshold, compositing rays stop as soon as they pass it (well below the 0.99
   // default), on the packet path and the scalar one alike; the projections never stop.
+  // Without empty-space skipping the compositing kernels take two samples an iteration; a lane
+  // that ends at the first must not take the second.
   const Grid<std::int16_t> g = blobsAs<std::int16_t>(-1000.0, 3000.0);
-  for (const Case& c : kCases) {
-    INFO(c.name);
-    RenderParams p = paramsFor(c, -1000.0, 3000.0);
-    p.earlyTerminationAlpha = 0.3f;
-    const RenderPlan plan = makePlan(p);
-    RenderStats s;
-    const auto simd = render(g, p, true, nullptr, &s);
-    const auto scalar = render(g, p, false);
-    CHECK(difference(simd, scalar).psnr >= 45.0);
-    if (plan.front.earlyTermination) {
-      CHECK(s.raysEndedEarly > 0);
-      int maxAlpha = 0;
-      for (std::size_t i = 3; i < simd.size(); i += 4) maxAlpha = std::max(maxAlpha, int(simd[i]));
-      CHECK(maxAlpha < 200); // 0.3 plus at most one sample's opacity (< 0.5 here), far from 0.99
-    } else {
-      CHECK(s.raysEndedEarly == 0);
+  for (const Case& c : kCases)
+    for (const bool skip : {true, false}) {
+      INFO(c.name << (skip ? "" : ", no empty-space skipping"));
+      RenderParams p = paramsFor(c, -1000.0, 3000.0);
+      p.skipEmptySpace = skip;
+      p.earlyTerminationAlpha = 0.3f;
+      const RenderPlan plan = makePlan(p);
+      RenderStats s;
+      const auto simd = render(g, p, true, nullptr, &s);
+      const auto scalar = render(g, p, false);
+      CHECK(difference(simd, scalar).psnr >= 45.0);
+      if (plan.front.earlyTermination) {
+        CHECK(s.raysEndedEarly > 0);
+        int maxAlpha = 0;
+        for (std::size_t i = 3; i < simd.size(); i += 4) maxAlpha = std::max(maxAlpha, int(simd[i]));
+        CHECK(maxAlpha < 200); // 0.3 plus at most one sample's opacity (< 0.5 here), far from 0.99
+      } else {
+        CHECK(s.raysEndedEarly == 0);
+      }
     }
-  }
 }

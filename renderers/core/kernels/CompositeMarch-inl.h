@@ -31,6 +31,48 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
   maxSteps(di, rays, kEnd);
   RenderStats& st = p.stats;
   MF alive = hn::Lt(A, threshold);
+  // acc.under(colour * alpha, alpha) on the lanes that contribute, and early termination.
+  auto under = [&](MF contributes, VF alpha, VF r, VF g, VF b) HWY_ATTR __attribute__((always_inline)) {
+    st.samplesContributing += count(df, contributes);
+    alpha = hn::IfThenElseZero(contributes, alpha);
+    const VF w = hn::Sub(one, A);
+    R = hn::Add(R, hn::Mul(w, hn::Mul(r, alpha)));
+    G = hn::Add(G, hn::Mul(w, hn::Mul(g, alpha)));
+    B = hn::Add(B, hn::Mul(w, hn::Mul(b, alpha)));
+    A = hn::Add(A, hn::Mul(w, alpha));
+    const MF opaque = hn::And(contributes, hn::Ge(A, threshold));
+    st.raysEndedEarly += count(df, opaque);
+    alive = hn::AndNot(opaque, alive);
+  };
+  if (!bt.microVisible && !bt.fineVisible) {
+    // Nothing to skip (a dense volume): two samples an iteration, so that the second's gathers
+    // overlap the first's instead of waiting behind its compositing (14 % less time a sample
+    // on the sampler's own loop, AMD Zen 3). The second composites only where the first left
+    // its lane alive, so each lane takes exactly the samples of the one-at-a-time march.
+    for (std::int32_t k = 0; k < kEnd; k += 2) {
+      const MF look0 = hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps)));
+      if (hn::AllFalse(df, look0)) break;
+      const MF next = hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k + 1), rays.steps)));
+      VF x, y, z;
+      rays.positionsAt(hn::Set(df, static_cast<float>(k)), x, y, z);
+      const Cells c0 = locateAt(df, di, f.volume, x, y, z);
+      rays.positionsAt(hn::Set(df, static_cast<float>(k + 1)), x, y, z);
+      const Cells c1 = locateAt(df, di, f.volume, x, y, z);
+      const VI offset0 = cellOffset(di, f.volume, c0), offset1 = cellOffset(di, f.volume, c1);
+      const VF v0 = trilinear<T>(df, di, f.volume.data, offset0, c0, look0);
+      const VF v1 = trilinear<T>(df, di, f.volume.data, offset1, c1, next);
+      MF contributes0 = look0, contributes1 = next;
+      VF alpha0, r0, g0, b0, alpha1, r1, g1, b1;
+      const bool some0 = classify(v0, offset0, c0, hn::Zero(di), look0, contributes0, alpha0, r0, g0, b0);
+      const bool some1 = !hn::AllFalse(df, next) && classify(v1, offset1, c1, hn::Zero(di), next, contributes1, alpha1, r1, g1, b1);
+      st.samplesInterpolated += count(df, look0);
+      if (some0) under(contributes0, alpha0, r0, g0, b0);
+      const MF look1 = hn::And(next, alive);
+      st.samplesInterpolated += count(df, look1);
+      if (some1) under(hn::And(contributes1, alive), alpha1, r1, g1, b1);
+    }
+    kEnd = 0; // done
+  }
   for (std::int32_t k = 0; k < kEnd;) {
     const MF active = hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps)));
     if (hn::AllFalse(df, active)) break;
@@ -75,18 +117,7 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
     st.samplesInterpolated += count(df, look);
     MF contributes = look;
     VF alpha, r, g, b;
-    if (classify(v, offset, c, micro, look, contributes, alpha, r, g, b)) {
-      st.samplesContributing += count(df, contributes);
-      alpha = hn::IfThenElseZero(contributes, alpha);
-      const VF w = hn::Sub(one, A); // acc.under(colour * alpha, alpha)
-      R = hn::Add(R, hn::Mul(w, hn::Mul(r, alpha)));
-      G = hn::Add(G, hn::Mul(w, hn::Mul(g, alpha)));
-      B = hn::Add(B, hn::Mul(w, hn::Mul(b, alpha)));
-      A = hn::Add(A, hn::Mul(w, alpha));
-      const MF opaque = hn::And(contributes, hn::Ge(A, threshold));
-      st.raysEndedEarly += count(df, opaque);
-      alive = hn::AndNot(opaque, alive);
-    }
+    if (classify(v, offset, c, micro, look, contributes, alpha, r, g, b)) under(contributes, alpha, r, g, b);
     ++k;
   }
   hn::Store(R, df, p.r);
