@@ -44,32 +44,41 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
     st.raysEndedEarly += count(df, opaque);
     alive = hn::AndNot(opaque, alive);
   };
-  if (!bt.microVisible && !bt.fineVisible) {
-    // Nothing to skip (a dense volume): two samples an iteration, so that the second's gathers
-    // overlap the first's instead of waiting behind its compositing (14 % less time a sample
-    // on the sampler's own loop, AMD Zen 3). The second composites only where the first left
-    // its lane alive, so each lane takes exactly the samples of the one-at-a-time march.
+  // Two samples in one go: both located, interpolated and classified before either is
+  // composited, so the second's gathers overlap the first's work instead of waiting behind it
+  // (on the sampler's own loop, the ceiling's kernel, this measured 4.03 -> 3.48 ns a sample on
+  // AMD Zen 3). `look1` are the lanes the second would interpolate with every lane of the first
+  // still alive (`active1` those still marching); the second composites only where the first
+  // left its lane alive, so each lane takes exactly the samples of the one-at-a-time march.
+  auto pair = [&](const Cells& c0, MF look0, VI micro0, const Cells& c1, MF active1, MF look1, VI micro1)
+                  HWY_ATTR __attribute__((always_inline)) {
+    const VI offset0 = cellOffset(di, f.volume, c0), offset1 = cellOffset(di, f.volume, c1);
+    const VF v0 = trilinear<T>(df, di, f.volume.data, offset0, c0, look0);
+    const VF v1 = trilinear<T>(df, di, f.volume.data, offset1, c1, look1);
+    MF contributes0 = look0, contributes1 = look1;
+    VF alpha0, r0, g0, b0, alpha1, r1, g1, b1;
+    const bool some0 = classify(v0, offset0, c0, micro0, look0, contributes0, alpha0, r0, g0, b0);
+    const bool some1 = !hn::AllFalse(df, look1) && classify(v1, offset1, c1, micro1, look1, contributes1, alpha1, r1, g1, b1);
+    st.samplesInterpolated += count(df, look0);
+    if (some0) under(contributes0, alpha0, r0, g0, b0);
+    st.samplesInterpolated += count(df, hn::And(look1, alive));
+    st.samplesSkipped += count(df, hn::And(hn::AndNot(look1, active1), alive));
+    if (some1) under(hn::And(contributes1, alive), alpha1, r1, g1, b1);
+  };
+  auto cellsAt = [&](std::int32_t k) HWY_ATTR __attribute__((always_inline)) {
+    VF x, y, z;
+    rays.positionsAt(hn::Set(df, static_cast<float>(k)), x, y, z);
+    return locateAt(df, di, f.volume, x, y, z);
+  };
+  auto marching = [&](std::int32_t k) HWY_ATTR __attribute__((always_inline)) {
+    return hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps)));
+  };
+  if (!bt.microVisible && !bt.fineVisible) { // nothing to skip (a dense volume): always in pairs
     for (std::int32_t k = 0; k < kEnd; k += 2) {
-      const MF look0 = hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps)));
+      const MF look0 = marching(k);
       if (hn::AllFalse(df, look0)) break;
-      const MF next = hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k + 1), rays.steps)));
-      VF x, y, z;
-      rays.positionsAt(hn::Set(df, static_cast<float>(k)), x, y, z);
-      const Cells c0 = locateAt(df, di, f.volume, x, y, z);
-      rays.positionsAt(hn::Set(df, static_cast<float>(k + 1)), x, y, z);
-      const Cells c1 = locateAt(df, di, f.volume, x, y, z);
-      const VI offset0 = cellOffset(di, f.volume, c0), offset1 = cellOffset(di, f.volume, c1);
-      const VF v0 = trilinear<T>(df, di, f.volume.data, offset0, c0, look0);
-      const VF v1 = trilinear<T>(df, di, f.volume.data, offset1, c1, next);
-      MF contributes0 = look0, contributes1 = next;
-      VF alpha0, r0, g0, b0, alpha1, r1, g1, b1;
-      const bool some0 = classify(v0, offset0, c0, hn::Zero(di), look0, contributes0, alpha0, r0, g0, b0);
-      const bool some1 = !hn::AllFalse(df, next) && classify(v1, offset1, c1, hn::Zero(di), next, contributes1, alpha1, r1, g1, b1);
-      st.samplesInterpolated += count(df, look0);
-      if (some0) under(contributes0, alpha0, r0, g0, b0);
-      const MF look1 = hn::And(next, alive);
-      st.samplesInterpolated += count(df, look1);
-      if (some1) under(hn::And(contributes1, alive), alpha1, r1, g1, b1);
+      const MF look1 = marching(k + 1);
+      pair(cellsAt(k), look0, hn::Zero(di), cellsAt(k + 1), look1, look1, hn::Zero(di));
     }
     kEnd = 0; // done
   }
@@ -111,6 +120,18 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
         continue;
       }
       st.samplesSkipped += count(df, hn::AndNot(look, active));
+    }
+    if (bt.microVisible && k + 1 < kEnd) { // in pairs where the next sample is seen as well
+      const MF active1 = marching(k + 1);
+      const Cells c1 = cellsAt(k + 1);
+      const VI w1 = gatherLanes<2>(di, bt.microVisible, blockIndex<kMicroShift>(di, c1, bt.microX, bt.microY), active1);
+      const MF look1 = hn::And(hn::And(active1, hn::RebindMask(df, hn::Ne(hn::And(w1, hn::Set(di, 1)), hn::Zero(di)))),
+                               cellFlag(df, di, w1, c1));
+      if (!hn::AllFalse(df, look1)) {
+        pair(c, look, micro, c1, active1, look1, w1);
+        k += 2;
+        continue;
+      }
     }
     const VI offset = cellOffset(di, f.volume, c);
     const VF v = trilinear<T>(df, di, f.volume.data, offset, c, look);
