@@ -27,6 +27,10 @@ public:
   static constexpr std::size_t kPad = 4;
 
   void build(const VolumeView<T>& v) {
+    build(v, [](T x) { return x; });
+  }
+  // The same bricks from a volume of another type, each voxel through `convert`.
+  template <typename S, class Convert> void build(const VolumeView<S>& v, Convert&& convert) {
     nx_ = v.nx;
     ny_ = v.ny;
     nz_ = v.nz;
@@ -51,8 +55,8 @@ public:
             for (int y = 0; y < kEdge; ++y) {
               // The apron and any part past the volume repeat the border voxel.
               const int sz = std::min(bk * kCells + z, nz_ - 1), sy = std::min(bj * kCells + y, ny_ - 1);
-              const T* row = v.data + v.offset(0, sy, sz);
-              for (int x = 0; x < kEdge; ++x) *out++ = row[std::min(bi * kCells + x, nx_ - 1)];
+              const S* row = v.data + v.offset(0, sy, sz);
+              for (int x = 0; x < kEdge; ++x) *out++ = convert(row[std::min(bi * kCells + x, nx_ - 1)]);
             }
   }
   bool empty() const { return data_.empty(); }

@@ -46,6 +46,10 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
   NearestSampler<T> nearest;
   BrickedVolume<T> bricked;
   BrickedSampler<T> linear;
+  BrickedVolume<std::uint16_t> packed; // float volumes only, see packedLayout
+  enum class PackedState { Unknown, Built, Unusable } packedState = PackedState::Unknown;
+  float packedLo = 0.0f;
+  double packedStep = 0.0;
   CubicSampler<T, CubicKernel::BSpline> bspline;
   CubicSampler<T, CubicKernel::CatmullRom> catmullRom;
   void buildGradients(GradientVolume& g, GradientFilter filter) const override { g.build(view, filter); }
@@ -113,21 +117,56 @@ template <typename T> struct TypedBound final : RayCaster::Bound {
     if (bricked.empty()) bricked.build(view);
     linear.b = &bricked;
   }
-  std::size_t brickedBytes() const override { return bricked.bytes(); }
-  bool layout(kernels::VolumeLayout& out) const override {
+  std::size_t brickedBytes() const override { return bricked.bytes() + packed.bytes(); }
+  template <typename S> static bool layoutOf(const BrickedVolume<S>& b, kernels::VolumeLayout& out) {
     // Offsets are 32-bit: elements (in bytes for 16-bit data).
-    if (bricked.empty() || bricked.elements() * 2 >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
-      return false;
-    }
-    out.data = bricked.data();
-    out.kind = kindOf<T>();
-    out.strideY = static_cast<std::int32_t>(bricked.strideY());
-    out.strideZ = static_cast<std::int32_t>(bricked.strideZ());
+    if (b.empty() || b.elements() * 2 >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) return false;
+    out.data = b.data();
+    out.kind = kindOf<S>();
+    out.valueScale = 1.0f, out.valueOffset = 0.0f;
+    out.strideY = static_cast<std::int32_t>(b.strideY());
+    out.strideZ = static_cast<std::int32_t>(b.strideZ());
     for (int a = 0; a < 3; ++a) {
-      out.hi[a] = bricked.hi4()[a];
-      out.last[a] = bricked.lastCell4()[a];
+      out.hi[a] = b.hi4()[a];
+      out.last[a] = b.lastCell4()[a];
     }
     return true;
+  }
+  bool layout(kernels::VolumeLayout& out) const override { return layoutOf(bricked, out); }
+  // A float volume's 16-bit copy for the packet kernels: half the gathers of a float cell
+  // (four 32-bit words a lane instead of four 64-bit pairs). Value v is stored as
+  // q = round((v - lo) / step), step = (hi - lo) / 65535, so a sample moves by at most half a
+  // step, and the copy serves only frames whose transfer function cannot tell that apart.
+  bool packedLayout(kernels::VolumeLayout& out, double maxValueStep) override {
+    if constexpr (!std::is_same_v<T, float>) {
+      (void)out, (void)maxValueStep;
+      return false;
+    } else {
+      if (packedState == PackedState::Unknown) {
+        packedState = PackedState::Unusable;
+        const std::size_t n = static_cast<std::size_t>(view.nx) * view.ny * view.nz;
+        float lo = INFINITY, hi = -INFINITY;
+        bool finite = n > 0;
+        for (std::size_t i = 0; i < n && finite; ++i) {
+          const float v = view.data[i];
+          finite = std::isfinite(v);
+          lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+        if (finite && hi > lo && std::isfinite(static_cast<double>(hi) - lo)) {
+          packedLo = lo;
+          packedStep = (static_cast<double>(hi) - lo) / 65535.0;
+          const double inv = 1.0 / packedStep;
+          packed.build(view, [&](float v) {
+            return static_cast<std::uint16_t>(std::clamp(std::nearbyint((static_cast<double>(v) - lo) * inv), 0.0, 65535.0));
+          });
+          packedState = PackedState::Built;
+        }
+      }
+      if (packedState != PackedState::Built || !(packedStep <= maxValueStep) || !layoutOf(packed, out)) return false;
+      out.valueScale = static_cast<float>(packedStep);
+      out.valueOffset = packedLo;
+      return true;
+    }
   }
   float valueAt(Interpolation i, Vec3 p) const override {
     switch (i) {

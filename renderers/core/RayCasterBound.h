@@ -40,6 +40,10 @@ struct RayCaster::Bound {
   // The bricked copy as the SIMD kernels read it; false when it is not built or too large for
   // their 32-bit offsets.
   virtual bool layout(kernels::VolumeLayout& out) const = 0;
+  // For a float volume with finite values only: its 16-bit copy instead (built on first use),
+  // where one step of its values, (max - min) / 65535, is at most `maxValueStep`; false (and
+  // `out` untouched) otherwise.
+  virtual bool packedLayout(kernels::VolumeLayout& out, double maxValueStep) = 0;
   virtual bool reference(const RenderParams& p, const FrameGeometry& g, float levoyMax, int x0, int y0, int x1,
                          int y1, const ReferenceOptions& o, std::uint8_t* image, int stride) const = 0;
   int dims[3] = {0, 0, 0};

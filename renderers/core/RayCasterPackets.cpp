@@ -30,6 +30,20 @@ bool RayCaster::preparePackets() {
   kernels::KernelFrame& k = st_->kernel;
   k = kernels::KernelFrame{};
   if (!bound_->layout(k.volume)) return false;
+  {
+    // A float volume is read through its 16-bit copy where the frame cannot tell the two apart:
+    // a value step of at most an eighth of a transfer-function entry (the table's nearest entry
+    // already moves a sample by up to half an entry), or 1/256 of Levoy's radius. Never for iso,
+    // whose hits are found by sign changes.
+    const TransferTable& t = st_->front.stepTable;
+    double maxStep = 0.0;
+    if (side.mode == RenderMode::Levoy) {
+      maxStep = side.levoy.radius / 256.0;
+    } else if (side.mode != RenderMode::Isosurface && t.size() > 1) {
+      maxStep = (t.hi() - t.lo()) / static_cast<double>(t.size() - 1) / 8.0;
+    }
+    if (maxStep > 0.0) bound_->packedLayout(k.volume, maxStep);
+  }
   const bool needsGradients = plan_.front.gradients;
   if (needsGradients && !gradientsValid_) return false;
   k.gradients.data = needsGradients ? st_->gradients.data() : nullptr;

@@ -217,3 +217,22 @@ TEST_CASE("the plan's early-termination flag drives both paths", "[core][packets
       }
     }
 }
+
+TEST_CASE("a float volume's 16-bit copy serves only frames that cannot tell it from the floats", "[core][packets]") {
+  // One voxel at 1e6 makes a 16-bit step of about 15, far wider than the transfer function's
+  // entries over [-0.1, 1.1]: the kernels must keep reading the floats, or every value of the
+  // blobs would round to 0 and the image would vanish.
+  Grid<float> g = blobsAs<float>(0.0, 1.0);
+  g.data[0] = 1e6f;
+  for (const Case& c : kCases) {
+    if (c.mode == RenderMode::Levoy) continue; // the outlier's gradient leaves Levoy nothing to show
+    INFO(c.name);
+    const RenderParams p = paramsFor(c, 0.0, 1.0);
+    bool packets = false;
+    const auto simd = render(g, p, true, &packets);
+    const auto scalar = render(g, p, false);
+    REQUIRE(packets);
+    REQUIRE(coveredPixels(scalar) > 200);
+    CHECK(difference(simd, scalar).psnr >= 45.0);
+  }
+}

@@ -53,8 +53,8 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
   auto pair = [&](const Cells& c0, MF look0, VI micro0, const Cells& c1, MF active1, MF look1, VI micro1)
                   HWY_ATTR __attribute__((always_inline)) {
     const VI offset0 = cellOffset(di, f.volume, c0), offset1 = cellOffset(di, f.volume, c1);
-    const VF v0 = trilinear<T>(df, di, f.volume.data, offset0, c0, look0);
-    const VF v1 = trilinear<T>(df, di, f.volume.data, offset1, c1, look1);
+    const VF v0 = sampleValue<T>(df, di, f.volume, offset0, c0, look0);
+    const VF v1 = sampleValue<T>(df, di, f.volume, offset1, c1, look1);
     MF contributes0 = look0, contributes1 = look1;
     VF alpha0, r0, g0, b0, alpha1, r1, g1, b1;
     const bool some0 = classify(v0, offset0, c0, micro0, look0, contributes0, alpha0, r0, g0, b0);
@@ -134,7 +134,7 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
       }
     }
     const VI offset = cellOffset(di, f.volume, c);
-    const VF v = trilinear<T>(df, di, f.volume.data, offset, c, look);
+    const VF v = sampleValue<T>(df, di, f.volume, offset, c, look);
     st.samplesInterpolated += count(df, look);
     MF contributes = look;
     VF alpha, r, g, b;

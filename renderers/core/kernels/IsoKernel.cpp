@@ -36,7 +36,7 @@ template <typename T> void iso(const KernelFrame& f, RayPacket& p) {
     if (hn::AllFalse(df, active)) break;
     rays.at(hn::Set(df, static_cast<float>(k)));
     const Cells c = locate(df, di, f.volume, rays);
-    const VF fv = hn::Sub(trilinear<T>(df, di, f.volume.data, cellOffset(di, f.volume, c), c, active), value);
+    const VF fv = hn::Sub(sampleValue<T>(df, di, f.volume, cellOffset(di, f.volume, c), c, active), value);
     st.samplesInterpolated += count(df, active);
     const MF crossed = hn::And(havePrevious, hn::Or(hn::And(hn::Lt(previous, zero), hn::Gt(fv, zero)),
                                                     hn::And(hn::Gt(previous, zero), hn::Lt(fv, zero))));

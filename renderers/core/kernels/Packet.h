@@ -22,6 +22,9 @@ struct VolumeLayout {
   const void* data = nullptr; // BrickedVolume's voxels, padded so 4-byte gathers stay inside
   ScalarKind kind = ScalarKind::UInt8;
   std::int32_t strideY = 0, strideZ = 0; // in bricks
+  // A stored value v stands for v * valueScale + valueOffset: 1 and 0 except for a float
+  // volume read through its 16-bit copy (kind UInt16; RayCaster's packed copy).
+  float valueScale = 1.0f, valueOffset = 0.0f;
   float hi[3] = {0, 0, 0};               // largest position per axis (n - 1)
   std::int32_t last[3] = {0, 0, 0};      // last cell per axis
 };

@@ -63,7 +63,7 @@ template <typename T, bool Max> void project(const KernelFrame& f, RayPacket& p)
         }
         skipped += count(df, hn::AndNot(look, active));
       }
-      const VF v = trilinear<T>(df, di, f.volume.data, cellOffset(di, f.volume, c), c, look);
+      const VF v = sampleValue<T>(df, di, f.volume, cellOffset(di, f.volume, c), c, look);
       st.samplesInterpolated += count(df, look);
       const MF wins = hn::And(look, beats(v, best));
       if (!seeding) st.samplesContributing += count(df, wins);

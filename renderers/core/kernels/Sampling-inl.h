@@ -238,6 +238,15 @@ template <typename T> HWY_INLINE VF trilinear(DF df, DI di, const void* data, VI
   }
 }
 
+// The trilinear value in the volume's units: the stored value scaled back where the layout is a
+// float volume's 16-bit copy (for any other 16-bit volume the scale is 1 and the offset 0, so
+// the value is exactly trilinear's).
+template <typename T> HWY_INLINE VF sampleValue(DF df, DI di, const VolumeLayout& v, VI offset, const Cells& c, MF lanes) {
+  const VF t = trilinear<T>(df, di, v.data, offset, c, lanes);
+  if constexpr (std::is_same_v<T, std::uint16_t>) return hn::MulAdd(t, hn::Set(df, v.valueScale), hn::Set(df, v.valueOffset));
+  return t;
+}
+
 // The decoded index-space gradients at a cell's 8 corners (GradientVolume's packed bricks),
 // in the order 000, 100, 010, 110, 001, 101, 011, 111: each x-neighbour pair is one gather,
 // decoded as GradientVolume::decode does.
