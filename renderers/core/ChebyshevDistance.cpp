@@ -78,4 +78,36 @@ std::vector<std::uint8_t> chebyshevDistance(const std::vector<std::uint8_t>& see
   return out;
 }
 
+std::vector<std::uint8_t> octantCubes(const std::vector<std::uint8_t>& seen, int nx, int ny, int nz, int cap) {
+  const std::size_t blocks = static_cast<std::size_t>(nx) * ny * nz;
+  std::vector<std::uint8_t> out(blocks * 8);
+  cap = std::clamp(cap, 0, 255);
+  for (int o = 0; o < 8; ++o) {
+    const int sx = o & 1 ? -1 : 1, sy = o & 2 ? -1 : 1, sz = o & 4 ? -1 : 1;
+    std::uint8_t* r = out.data() + static_cast<std::size_t>(o) * blocks;
+    auto ahead = [&](int x, int y, int z) -> int { // past the grid: empty as far as the cap
+      if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) return cap;
+      return r[(static_cast<std::size_t>(z) * ny + y) * nx + x];
+    };
+    for (int zi = 0; zi < nz; ++zi) { // blocks ahead first
+      const int z = sz > 0 ? nz - 1 - zi : zi;
+      for (int yi = 0; yi < ny; ++yi) {
+        const int y = sy > 0 ? ny - 1 - yi : yi;
+        for (int xi = 0; xi < nx; ++xi) {
+          const int x = sx > 0 ? nx - 1 - xi : xi;
+          const std::size_t b = (static_cast<std::size_t>(z) * ny + y) * nx + x;
+          if (seen[b]) {
+            r[b] = 0;
+            continue;
+          }
+          int m = cap;
+          for (int q = 1; q < 8; ++q) m = std::min(m, ahead(x + (q & 1 ? sx : 0), y + (q & 2 ? sy : 0), z + (q & 4 ? sz : 0)));
+          r[b] = static_cast<std::uint8_t>(std::min(cap, m + 1));
+        }
+      }
+    }
+  }
+  return out;
+}
+
 } // namespace voxlab::core

@@ -17,6 +17,16 @@ namespace voxlab::core {
 std::vector<std::uint8_t> chebyshevDistance(const std::vector<std::uint8_t>& seen, int nx, int ny, int nz,
                                             int cap);
 
+// The empty cube ahead of every block, per direction octant: octant o (bit 0: x falls, bit 1: y
+// falls, bit 2: z falls) gets, for each block, the side of the largest cube of blocks that cannot
+// be seen with that block as its corner and extending the octant's way on every axis (0 where
+// the block can be seen; blocks past the grid count as empty; capped at `cap` <= 255). A ray
+// moving that way from inside the block crosses that cube before anything it could see, which
+// for a ray leaving a surface behind it is far more than the Chebyshev cube around its block.
+// Eight tables of nx ny nz bytes, octant o's at o * nx ny nz; 1 + the smallest of the seven
+// neighbours ahead (the 3D form of the largest-square recurrence), one pass per octant.
+std::vector<std::uint8_t> octantCubes(const std::vector<std::uint8_t>& seen, int nx, int ny, int nz, int cap);
+
 // One 1D pass: out[u] = min over i of max(|u - i|, g[i]), for g[i] >= 0 (a large value where
 // nothing is seen). `s` and `t` are scratch of at least n entries.
 void chebyshevPass(const std::int32_t* g, std::int32_t* out, int n, std::int32_t* s, std::int32_t* t);

@@ -372,6 +372,7 @@ void RayCaster::prepareSide(bool back) {
     ctx.macroVisible[b] = canSee(bg.macroMinimum(b), bg.macroMaximum(b), st_->gradientMacro, b) ? 1 : 0;
   }
   ctx.microVisible.clear();
+  ctx.octantCubes.clear();
   if (!back && packets && (p.mode == RenderMode::Composite || levoy)) buildMicroLevel(ctx, p, gradientScale);
   ctx.everyFineVisible = std::all_of(ctx.fineVisible.begin(), ctx.fineVisible.end(), [](std::uint8_t v) { return v != 0; });
   // Levoy's half-width per 4^3 block, for the kernels that do not read the micro level's own
@@ -422,6 +423,14 @@ void RayCaster::buildMicroLevel(SideContext& ctx, const SideParams& p, float gra
   std::vector<std::uint8_t> seen(blocks);
   for (std::size_t b = 0; b < blocks; ++b) seen[b] = ctx.microVisible[b] & 1;
   const std::vector<std::uint8_t> distance = chebyshevDistance(seen, md[0], md[1], md[2], 64);
+  const int fd[3] = {(md[0] + 1) / 2, (md[1] + 1) / 2, (md[2] + 1) / 2}; // BrickGrid's fine level
+  std::vector<std::uint8_t> fineSeen(static_cast<std::size_t>(fd[0]) * fd[1] * fd[2], 0);
+  for (int k = 0; k < md[2]; ++k)
+    for (int j = 0; j < md[1]; ++j)
+      for (int i = 0; i < md[0]; ++i)
+        if (seen[(static_cast<std::size_t>(k) * md[1] + j) * md[0] + i]) fineSeen[(static_cast<std::size_t>(k / 2) * fd[1] + j / 2) * fd[0] + i / 2] = 1;
+  ctx.octantCubes = octantCubes(fineSeen, fd[0], fd[1], fd[2], 255);
+  ctx.octantCubes.resize(ctx.octantCubes.size() + 3, 0); // a 4-byte gather of the last one stays inside
   for (std::size_t b = 0; b < blocks; ++b) {
     int high = 0;
     if (!seen[b]) {
@@ -564,7 +573,7 @@ std::size_t RayCaster::derivedBytes() const {
   if (gradientsValid_) n += st_->gradients.bytes();
   if (bricksValid_) n += st_->bricks.bytes();
   n += st_->microBound.size() * sizeof(float);
-  for (const SideContext* c : {&st_->front, &st_->back}) n += c->visible.size() + c->fineVisible.size() + c->macroVisible.size() + c->microVisible.size() * sizeof(std::uint16_t) +
+  for (const SideContext* c : {&st_->front, &st_->back}) n += c->visible.size() + c->fineVisible.size() + c->macroVisible.size() + c->microVisible.size() * sizeof(std::uint16_t) + c->octantCubes.size() +
                                                                  c->levoyFineHalf.size() * sizeof(float);
   return n;
 }

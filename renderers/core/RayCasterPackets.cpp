@@ -79,6 +79,10 @@ bool RayCaster::preparePackets() {
         k.blocks.microVisible = st_->front.microVisible.data();
         k.blocks.microX = st_->front.microDims[0];
         k.blocks.microY = st_->front.microDims[1];
+        if (!st_->front.octantCubes.empty() && st_->front.octantCubes.size() - 3 == (st_->front.fineVisible.size() - 3) * 8) {
+          k.blocks.octantCubes = st_->front.octantCubes.data();
+          k.blocks.octantBlocks = static_cast<std::int32_t>((st_->front.octantCubes.size() - 3) / 8);
+        }
       }
       k.blocks.coarseVisible = st_->front.visible.data();
       k.blocks.fineVisible = st_->front.fineVisible.data();

@@ -1,7 +1,7 @@
 // The packet kernels' finest empty-space level (RayCaster::buildMicroLevel): the Chebyshev
-// distances their jumps use, exact against brute force, and on thin shells, where the per-cell
-// bits and the long jumps matter most, the image of the scalar integrators with few samples
-// interpolated per contributing one.
+// distances and the empty cubes ahead per octant that their jumps use, exact against brute
+// force, and on thin shells, where the per-cell bits and the long jumps matter most, the image
+// of the scalar integrators with few samples interpolated per contributing one.
 #include <catch2/catch.hpp>
 
 #include "core/ChebyshevDistance.h"
@@ -34,6 +34,27 @@ std::vector<int> bruteDistance(const std::vector<std::uint8_t>& seen, int nx, in
         out[(static_cast<std::size_t>(z) * ny + y) * nx + x] = best;
       }
   return out;
+}
+
+// The side of the largest cube of unseen blocks with block (x, y, z) as its corner, reaching
+// the octant's way on every axis (blocks past the grid unseen), capped: the definition, by brute
+// force, growing the cube one shell at a time.
+int bruteCube(const std::vector<std::uint8_t>& seen, int nx, int ny, int nz, int octant, int x, int y, int z, int cap) {
+  const int sx = octant & 1 ? -1 : 1, sy = octant & 2 ? -1 : 1, sz = octant & 4 ? -1 : 1;
+  auto isSeen = [&](int a, int b, int c) {
+    return a >= 0 && b >= 0 && c >= 0 && a < nx && b < ny && c < nz && seen[(static_cast<std::size_t>(c) * ny + b) * nx + a] != 0;
+  };
+  int side = 0;
+  while (side < cap) {
+    bool clear = true; // the cube of side + 1
+    for (int c = 0; c <= side && clear; ++c)
+      for (int b = 0; b <= side && clear; ++b)
+        for (int a = 0; a <= side && clear; ++a)
+          if (isSeen(x + sx * a, y + sy * b, z + sz * c)) clear = false;
+    if (!clear) break;
+    ++side;
+  }
+  return side;
 }
 
 // A shell of radius 11 around the centre of a 40^3 volume, values 0 inside to 1000 outside
@@ -89,6 +110,41 @@ TEST_CASE("Chebyshev distances: a single block, none and all", "[core][micro]") 
   CHECK(d[(static_cast<std::size_t>(2) * n + 8) * n + 5] == 1);
   std::fill(seen.begin(), seen.end(), 1);
   CHECK(chebyshevDistance(seen, n, n, n, 5) == std::vector<std::uint8_t>(seen.size(), 0));
+}
+
+TEST_CASE("the empty cubes ahead match brute force in every octant", "[core][micro]") {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 120; ++trial) {
+    const int nx = 1 + static_cast<int>(rng() % 10), ny = 1 + static_cast<int>(rng() % 10), nz = 1 + static_cast<int>(rng() % 10);
+    const int density = 1 + static_cast<int>(rng() % 40), cap = 1 + static_cast<int>(rng() % 14);
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(nx) * ny * nz);
+    for (auto& v : seen) v = rng() % density == 0 ? 1 : 0;
+    const std::vector<std::uint8_t> cubes = octantCubes(seen, nx, ny, nz, cap);
+    REQUIRE(cubes.size() == seen.size() * 8);
+    for (int o = 0; o < 8; ++o)
+      for (int z = 0; z < nz; ++z)
+        for (int y = 0; y < ny; ++y)
+          for (int x = 0; x < nx; ++x) {
+            const std::size_t b = (static_cast<std::size_t>(z) * ny + y) * nx + x;
+            INFO(nx << "x" << ny << "x" << nz << " cap " << cap << " octant " << o << " block " << x << "," << y << "," << z);
+            REQUIRE(static_cast<int>(cubes[o * seen.size() + b]) == bruteCube(seen, nx, ny, nz, o, x, y, z, cap));
+          }
+  }
+  // One seen block at (4, 7, 2) of 9^3.
+  const int n = 9;
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(n) * n * n, 0);
+  seen[(static_cast<std::size_t>(2) * n + 7) * n + 4] = 1;
+  auto at = [&](const std::vector<std::uint8_t>& c, int o, int x, int y, int z) {
+    return static_cast<int>(c[o * seen.size() + (static_cast<std::size_t>(z) * n + y) * n + x]);
+  };
+  const std::vector<std::uint8_t> cubes = octantCubes(seen, n, n, n, 255);
+  CHECK(at(cubes, 0, 4, 7, 2) == 0);   // the seen block itself
+  CHECK(at(cubes, 0, 0, 0, 0) == 7);   // rising from (0, 0, 0): side 8 would take in y = 7
+  CHECK(at(cubes, 7, 8, 8, 8) == 6);   // falling from (8, 8, 8): side 7 would reach z = 2
+  CHECK(at(cubes, 1, 3, 0, 0) == 255); // x falling from x = 3 never reaches x = 4: empty past the grid
+  CHECK(at(cubes, 0, 5, 0, 0) == 255); // nor x rising from x = 5
+  std::fill(seen.begin(), seen.end(), 0);
+  CHECK(octantCubes(seen, n, n, n, 9) == std::vector<std::uint8_t>(seen.size() * 8, 9)); // nothing seen: the cap
 }
 
 TEST_CASE("on thin shells the micro level keeps the scalar image and interpolates only near the band", "[core][micro][packets]") {

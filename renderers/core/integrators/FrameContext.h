@@ -68,6 +68,10 @@ struct SideContext {
   // packet path; RayCaster::buildMicroLevel), and that level's blocks per axis.
   std::vector<std::uint16_t> microVisible;
   int microDims[3] = {0, 0, 0};
+  // With microVisible: per 4^3-cell block and direction octant, the side of the empty cube ahead
+  // (octantCubes over the blocks none of whose 2^3 blocks can be seen; an eighth of a byte a
+  // voxel), so a packet leaving a surface jumps at once instead of by growing Chebyshev cubes.
+  std::vector<std::uint8_t> octantCubes;
   std::uint64_t visibilityKey = 0;        // what the tables were built for
   bool everyFineVisible = false;          // no 4^3 block is empty: nothing to skip
   bool skip = false;

@@ -82,6 +82,13 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
     }
     kEnd = 0; // done
   }
+  // Each lane's octant table (BlockTables::octantCubes): its direction's signs.
+  VI octant = hn::Zero(di);
+  if (bt.octantCubes) {
+    const VF zero = hn::Zero(df);
+    auto falls = [&](VF d, std::int32_t bit) HWY_ATTR { return hn::IfThenElseZero(hn::RebindMask(di, hn::Lt(d, zero)), hn::Set(di, bit)); };
+    octant = hn::Mul(hn::Or(hn::Or(falls(rays.dx, 1), falls(rays.dy, 2)), falls(rays.dz, 4)), hn::Set(di, bt.octantBlocks));
+  }
   for (std::int32_t k = 0; k < kEnd;) {
     const MF active = hn::And(alive, hn::RebindMask(df, hn::Lt(hn::Set(di, k), rays.steps)));
     if (hn::AllFalse(df, active)) break;
@@ -93,14 +100,22 @@ template <typename T, class Classify> HWY_INLINE void compositeMarch(const Kerne
       // The lanes' 2^3 blocks' words: bit 0 says whether the block can be seen, bits 8-15
       // which of its cells; bits 2-7, for a block that cannot, how many blocks around it cannot
       // either (RayCaster::buildMicroLevel). Where no lane can see its block, the packet jumps
-      // to the nearest face of those empty cubes.
+      // to the nearest face of those empty cubes, or of the empty cube ahead of each lane's 4^3
+      // block in its direction where that reaches farther (both hold nothing to see).
       const VI w = gatherLanes<2>(di, bt.microVisible, blockIndex<kMicroShift>(di, c, bt.microX, bt.microY), active);
       micro = w;
       look = hn::And(active, hn::RebindMask(df, hn::Ne(hn::And(w, hn::Set(di, 1)), hn::Zero(di))));
       if (hn::AllFalse(df, look)) {
         const VI reach = hn::And(hn::ShiftRight<2>(w), hn::Set(di, 63));
-        k += jumpSteps(df, di, exit.template boxSteps<kMicroShift>(df, di, rays, c, reach), rays, active, k,
-                       st.samplesSkipped);
+        VF toExit = exit.template boxSteps<kMicroShift>(df, di, rays, c, reach);
+        if (bt.octantCubes) {
+          const VI at = hn::Add(octant, blockIndex<kFineShift>(di, c, bt.fineX, bt.fineY));
+          const VI side = hn::And(hn::GatherOffset(di, reinterpret_cast<const std::int32_t*>(bt.octantCubes), at), hn::Set(di, 0xFF));
+          // A cube of `side` 4^3 blocks from the lane's own: boxSteps' faces at reach = side - 1
+          // (side 0, a block with something to see: behind the lane, so no farther).
+          toExit = hn::Max(toExit, exit.template boxSteps<kFineShift>(df, di, rays, c, hn::Sub(side, hn::Set(di, 1))));
+        }
+        k += jumpSteps(df, di, toExit, rays, active, k, st.samplesSkipped);
         st.samplesSkipped += count(df, active);
         continue;
       }

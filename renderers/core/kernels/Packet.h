@@ -44,6 +44,11 @@ struct BlockTables {
   // and where no lane's block can be seen the packet jumps by the empty cube around each
   // lane's block that the word gives. Null: not used (the 4^3, brick and macro levels are).
   const std::uint16_t* microVisible = nullptr;
+  // With microVisible: per 4^3-cell block (the fine level's order) and direction octant (bit 0:
+  // x falls, 1: y, 2: z; octant o's table at o * octantBlocks), the side in 4^3 blocks of the
+  // empty cube ahead (octantCubes). Padded by three bytes. Null: not used.
+  const std::uint8_t* octantCubes = nullptr;
+  std::int32_t octantBlocks = 0;
   const float* microBound = nullptr; // projections: the block's maximum (MIP) or minimum (MinIP)
   std::int32_t microX = 1, microY = 1;
   std::int32_t coarseX = 1, coarseY = 1; // bricks per row / per slice row count
