@@ -134,12 +134,37 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
   pixels.midpoint = midpoint;
   pixels.count = lanes;
   Ray rays[kernels::kMaxLanes];
+  // The projections' guess at a packet's extremes: the least extreme of the packets before it
+  // in its row and above it in its tile (each the least extreme of its lanes), less the larger
+  // of their spreads (most less least extreme) and 1/1024 of the volume's value range more.
+  // Neighbouring pixels' extremes are close, so the guess is most often just under a lane's own;
+  // the kernel's result does not depend on it, only its work.
+  const bool projection = isProjection(mode), minimum = mode == RenderMode::MinIp;
+  const float none = minimum ? INFINITY : -INFINITY;
+  auto lesser = [&](float u, float w) { return u == none ? w : w == none ? u : minimum ? std::max(u, w) : std::min(u, w); };
+  auto greater = [&](float u, float w) { return u == none ? w : w == none ? u : minimum ? std::min(u, w) : std::max(u, w); };
+  float slack = 0.0f;
+  if (projection && st_->front.skip) { // the kernel takes a guess only where it skips
+    const float *lo = st_->bricks.macroMinima(), *hi = st_->bricks.macroMaxima();
+    const std::size_t n = static_cast<std::size_t>(st_->bricks.macroX()) * st_->bricks.macroY() * st_->bricks.macroZ();
+    float vmin = INFINITY, vmax = -INFINITY;
+    for (std::size_t i = 0; i < n; ++i) vmin = std::min(vmin, lo[i]), vmax = std::max(vmax, hi[i]);
+    if (vmax >= vmin) slack = (vmax - vmin) / 1024.0f; // 0 for an empty table
+  }
+  struct Neighbour {
+    float least, spread;
+  };
+  std::vector<Neighbour> above(static_cast<std::size_t>((x1 - x0 + pw - 1) / pw), Neighbour{none, 0.0f});
   for (int by = y0; by < y1; by += ph) {
+    Neighbour left{none, 0.0f};
     for (int bx = x0; bx < x1; bx += pw) {
       packet = kernels::RayPacket{};
       for (int l = 0; l < lanes; ++l) {
         const int x = bx + l % pw, y = by + l / pw;
-        packet.extreme[l] = mode == RenderMode::MinIp ? INFINITY : -INFINITY;
+        packet.extreme[l] = none;
+        const Neighbour& up = above[static_cast<std::size_t>((bx - x0) / pw)];
+        const float g = lesser(left.least, up.least), margin = std::max(left.spread, up.spread) + slack;
+        packet.guess[l] = g == none ? none : minimum ? g + margin : g - margin;
         const bool inside = x < x1 && y < y1;
         pixels.px[l] = inside ? x : 0;
         pixels.py[l] = inside ? y : 0;
@@ -168,6 +193,16 @@ void RayCaster::renderTilePackets(int x0, int y0, int x1, int y1, std::uint8_t* 
       case RenderMode::Mip: kernels::projectionPacket(st_->kernel, packet, true); break;
       case RenderMode::MinIp: kernels::projectionPacket(st_->kernel, packet, false); break;
       default: kernels::isoPacket(st_->kernel, packet); break;
+      }
+      if (projection) {
+        float least = none, most = none;
+        for (int l = 0; l < lanes; ++l) {
+          if (packet.found[l] == 0) continue;
+          least = lesser(least, packet.extreme[l]);
+          most = greater(most, packet.extreme[l]);
+        }
+        left = {least, least == none ? 0.0f : std::fabs(most - least)};
+        above[static_cast<std::size_t>((bx - x0) / pw)] = left;
       }
       for (int l = 0; l < lanes; ++l) {
         const int x = bx + l % pw, y = by + l / pw;

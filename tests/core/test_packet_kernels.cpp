@@ -9,6 +9,7 @@
 #include "core_test_helpers.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <thread>
@@ -165,7 +166,8 @@ TEST_CASE("frame statistics follow the render plan", "[core][packets]") {
     CHECK(skipping.rays > static_cast<std::uint64_t>(kW * kH / 2));
     CHECK(skipping.samplesStepped == plain.samplesStepped);
     // Every sample is skipped, interpolated or left after the ray ended; the projections'
-    // seeding pass interpolates at most every sixteenth sample once more.
+    // seeding pass interpolates at most every sixteenth sample once more (and here that bound
+    // also covers the few lanes a wrong guess makes start again).
     const bool projection = c.mode == RenderMode::Mip || c.mode == RenderMode::MinIp;
     const std::uint64_t reread = projection ? skipping.samplesStepped / 16 + skipping.rays : 0;
     CHECK(skipping.samplesInterpolated + skipping.samplesSkipped <= skipping.samplesStepped + reread);
@@ -216,6 +218,42 @@ TEST_CASE("the plan's early-termination flag drives both paths", "[core][packets
         CHECK(s.raysEndedEarly == 0);
       }
     }
+}
+
+TEST_CASE("the projections' guess from neighbouring pixels never changes the extreme", "[core][packets]") {
+  // A slab of high values beside low ones, with a ripple: the MIP image has a sharp edge, so
+  // packets just past it get a guess from their bright neighbours that no sample of theirs beats
+  // (the kernel starts those lanes again without it), and MinIP the same the other way. Skipping
+  // (and so the guess) on or off, in one tile or odd ones, the extremes are the same samples.
+  const Grid<std::int16_t> g = makeGrid<std::int16_t>(40, 36, 32, [](int x, int y, int z) {
+    const double ripple = 40.0 * std::sin(0.7 * x + 0.3 * y) * std::cos(0.5 * z);
+    return static_cast<std::int16_t>((x < 17 ? 1500.0 : 200.0) + ripple);
+  });
+  for (const RenderMode mode : {RenderMode::Mip, RenderMode::MinIp}) {
+    INFO((mode == RenderMode::Mip ? "mip" : "minip"));
+    RenderParams p = paramsFor(Case{"projection", mode, false}, 100.0, 1500.0);
+    RenderStats guessed, plain;
+    const auto a = render(g, p, true, nullptr, &guessed);
+    p.skipEmptySpace = false;
+    const auto b = render(g, p, true, nullptr, &plain);
+    REQUIRE(coveredPixels(a) > 1000);
+    CHECK(guessed.samplesSkipped > 0);
+    CHECK(plain.samplesSkipped == 0);
+    CHECK(guessed.samplesInterpolated < plain.samplesInterpolated);
+    CHECK(maxChannelDifference(a, b) == 0);
+    // Every sample position is skipped or interpolated in the last pass of its lane; the first
+    // passes and the lanes started again interpolate some once more.
+    CHECK(guessed.samplesSkipped + guessed.samplesInterpolated >= guessed.samplesStepped - guessed.rays);
+    p.skipEmptySpace = true;
+    RayCaster rc;
+    bind(rc, g);
+    rc.prepare(p, rotatedView(g.dims, kW, kH));
+    std::vector<std::uint8_t> tiled(a.size());
+    rc.renderTile(0, 0, 13, kH, tiled.data(), kW);
+    rc.renderTile(13, 0, kW, 29, tiled.data(), kW);
+    rc.renderTile(13, 29, kW, kH, tiled.data(), kW);
+    CHECK(tiled == a);
+  }
 }
 
 TEST_CASE("a float volume's 16-bit copy serves only frames that cannot tell it from the floats", "[core][packets]") {

@@ -115,6 +115,11 @@ struct alignas(64) RayPacket {
   // Projections: the running extreme (in and out) and whether any sample set it.
   float extreme[kMaxLanes];
   std::int32_t found[kMaxLanes];
+  // Projections: a guess at each lane's final extreme (from its neighbours; -inf for MIP and
+  // +inf for MinIP where there is none). The result does not depend on it, only the work: a
+  // lane first skips every block that cannot beat the guess, and starts again without it where
+  // no sample did.
+  float guess[kMaxLanes];
   // Iso: the first sample at or past the crossing (-1: none) and the sample before it.
   std::int32_t hit[kMaxLanes], before[kMaxLanes];
   RenderStats stats;
