@@ -17,8 +17,15 @@ function(voxlab_test name)
     VOXLAB_SHARED_DATA="${VOXLAB_SHARED_DATA}"
     VOXLAB_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+  # The window tests share one X display: run at once (ctest -j2), one window takes the focus
+  # from the other and its keyboard shortcuts go astray, so they take turns; other tests still
+  # run beside them.
+  set(lock "")
+  if(T_LABELS STREQUAL "gl-ui")
+    set(lock RESOURCE_LOCK x-display)
+  endif()
   # A test that prints VOXLAB-SKIPPED: (tests/test_skip.h) shows as skipped, not passed.
-  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" SKIP_REGULAR_EXPRESSION "VOXLAB-SKIPPED:")
+  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" SKIP_REGULAR_EXPRESSION "VOXLAB-SKIPPED:" ${lock})
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
