@@ -77,12 +77,13 @@ std::string dicomHeaderProblem(const std::string& path) {
     if (g == 0x7fe0 && e == 0x0010) return {}; // pixel data: the header is over
     std::uint32_t length = 0;
     std::size_t header = 8;
-    bool sequence = false;
+    bool sequence = false, badVr = false;
     if (g == 0xfffe) { // item and delimiters: a length, no VR; an item's elements follow inside
       length = w.u32(w.pos + 4);
       sequence = true;
     } else if (explicitVr) {
       const unsigned char* vr = b.data() + w.pos + 4;
+      badVr = vr[0] < 'A' || vr[0] > 'Z' || vr[1] < 'A' || vr[1] > 'Z';
       sequence = vr[0] == 'S' && vr[1] == 'Q';
       if (longForm(vr)) {
         if (w.pos + 12 > b.size()) return {};
@@ -95,16 +96,22 @@ std::string dicomHeaderProblem(const std::string& path) {
       length = w.u32(w.pos + 4);
     }
     const std::uint64_t after = w.fileSize - std::min<std::uint64_t>(w.fileSize, w.pos + header);
+    // Every VR is two capital letters. vtk-dicom reads an element without one its own way, which
+    // need not be this walk's (fuzz_dicom_scan: (0008,0030) with VR bytes FF FF and a 4-byte
+    // length of 255 here, for which vtk-dicom asked malloc for 4 GB), so the file is refused.
+    const std::string noVr = "element " + tagText(g, e) + " has no valid VR, so its length is a guess";
     if (length == kUndefined || sequence) { // entered: its items and elements are walked next
       if (length != kUndefined && length > after)
         return "element " + tagText(g, e) + " claims " + std::to_string(length) + " bytes, " +
                std::to_string(after) + " follow it";
+      if (badVr) return noVr;
       w.pos += header;
       continue;
     }
     if (length > after)
       return "element " + tagText(g, e) + " claims " + std::to_string(length) + " bytes, " +
              std::to_string(after) + " follow it";
+    if (badVr) return noVr;
     if (inMeta && e == 0x0010 && w.pos + header + length <= b.size())
       syntax.assign(reinterpret_cast<const char*>(b.data() + w.pos + header), length);
     w.pos += header + length;

@@ -379,6 +379,18 @@ TEST_CASE("DICOM files whose header claims a huge element neither stop the scan 
   fs::create_directories(dir / "bad4g");
   for (const fs::path& f : {dir / "good" / "zz-claims4g.dcm", dir / "bad4g" / "claims4g.dcm"})
     std::ofstream(f, std::ios::binary) << claims4g;
+  // The third (2026-12-24): 105 bytes, mostly 0xFF, after the tag (0008,0030) Study Time. The
+  // element then has VR bytes FF FF and, read as the probe reads an unknown VR, a 4-byte length of
+  // 255 that the file holds; vtk-dicom read it otherwise and asked malloc for 4 GB. The probe now
+  // refuses any element without a VR of two capital letters.
+  const std::string timeTag("\x08\x00\x30\x00TM", 6);
+  const std::size_t timeAt = slice.find(timeTag);
+  REQUIRE(timeAt != std::string::npos);
+  std::string noVr = slice;
+  noVr.insert(timeAt + 4, std::string("\xff\xff\xff\xff\xff\x00\x00\x00\x10", 9) + std::string(96, '\xff'));
+  fs::create_directories(dir / "badvr");
+  for (const fs::path& f : {dir / "good" / "zz-novr.dcm", dir / "badvr" / "novr.dcm"})
+    std::ofstream(f, std::ios::binary) << noVr;
 
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -394,6 +406,8 @@ TEST_CASE("DICOM files whose header claims a huge element neither stop the scan 
   CHECK_FALSE(findDicomSeries((dir / "bad4g").string(), series, error));
   CHECK_THAT(error, Contains("1 files whose header claims more than they hold") &&
                         Contains("claims4g.dcm: element (0002,FFFF) claims 4294967086 bytes"));
+  CHECK_FALSE(findDicomSeries((dir / "badvr").string(), series, error));
+  CHECK_THAT(error, Contains("novr.dcm: element (0008,0030) has no valid VR"));
   const LoadResult r = loadVolume((dir / "good").string());
   REQUIRE(r.ok);
   CHECK(r.volume.info.dims[2] == 2);
